@@ -1,0 +1,36 @@
+//! `sail`: Monte Carlo sensitivity analysis of solar-sail attitude control.
+//!
+//! A thin command line over the library crates; each subcommand lives in its own module.
+
+mod env_cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Solar-sail attitude control: environment models, simulations and studies.
+#[derive(Parser)]
+#[command(name = "sail", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print what every environment model returns at one time and place, as JSON.
+    Env(env_cmd::EnvArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Env(args) => env_cmd::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("sail: {error:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,107 @@
+//! NRLMSISE-00 atmosphere (the density ρ of the paper's Eq. 10) and the space-weather
+//! drivers it needs.
+
+use crate::frames::Geodetic;
+use crate::time::Epoch;
+use crate::EnvError;
+use nrlmsise00::drivers::Drivers;
+use nrlmsise00::{Input, MagneticActivity, Model};
+
+/// The drivers of NRLMSISE-00 as the paper's set-up uses them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpaceWeather {
+    /// Observed F10.7 solar flux of the previous day, sfu.
+    pub f107: f64,
+    /// 81-day average of F10.7 centred on the day, sfu.
+    pub f107a: f64,
+    /// Daily planetary Ap index.
+    pub ap: f64,
+}
+
+impl SpaceWeather {
+    /// Checks user-given drivers: F10.7 and F10.7A in 0 < F ≤ 1000 sfu, Ap in 0..=400.
+    pub fn new(f107: f64, f107a: f64, ap: f64) -> Result<Self, EnvError> {
+        let flux_ok = |v: f64| v.is_finite() && v > 0.0 && v <= 1000.0;
+        if !flux_ok(f107) {
+            return Err(EnvError::SpaceWeatherValue {
+                field: "f107",
+                value: f107,
+                allowed: "a number of sfu in (0, 1000]",
+            });
+        }
+        if !flux_ok(f107a) {
+            return Err(EnvError::SpaceWeatherValue {
+                field: "f107a",
+                value: f107a,
+                allowed: "a number of sfu in (0, 1000]",
+            });
+        }
+        if !(ap.is_finite() && (0.0..=400.0).contains(&ap)) {
+            return Err(EnvError::SpaceWeatherValue {
+                field: "ap",
+                value: ap,
+                allowed: "a daily Ap in [0, 400]",
+            });
+        }
+        Ok(Self { f107, f107a, ap })
+    }
+
+    /// The historical drivers for the date of `epoch` from the record embedded in
+    /// `nrlmsise00` (CelesTrak's space-weather file): the previous day's observed F10.7,
+    /// the 81-day centred F10.7A and the day's Ap. A date outside the record (which
+    /// includes the 40 days before its end, where the centred average cannot be formed)
+    /// is an error, never a silent default.
+    pub fn historical(epoch: &Epoch) -> Result<Self, EnvError> {
+        let drivers = Drivers::embedded();
+        let set = drivers.at(epoch.mjd_utc()).map_err(|_| {
+            let (first, last) = (drivers.first_usable_day(), drivers.last_usable_day());
+            EnvError::SpaceWeatherOutOfRange {
+                utc: epoch.utc_string(),
+                first: mjd_day_to_date(first),
+                last: mjd_day_to_date(last),
+            }
+        })?;
+        let ap = match set.magnetic {
+            MagneticActivity::History { ap } => ap[0],
+            MagneticActivity::Daily { ap } => ap,
+            MagneticActivity::Off { daily_ap } => daily_ap,
+        };
+        Ok(Self {
+            f107: set.f107,
+            f107a: set.f107_average,
+            ap,
+        })
+    }
+}
+
+/// `YYYY-MM-DD` of an integer Modified Julian Day.
+fn mjd_day_to_date(mjd: i64) -> String {
+    let epoch = Epoch::from_mjd_utc(mjd as f64);
+    let (y, m, d, ..) = epoch.utc_calendar();
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// NRLMSISE-00 total mass density including anomalous oxygen (`gtd7d`), kg/m³, with the
+/// daily Ap alone (the reference's switch 9 = 1) and every other switch on.
+pub fn density_kg_m3(epoch: &Epoch, position: &Geodetic, space_weather: &SpaceWeather) -> f64 {
+    let mjd = epoch.mjd_utc();
+    let seconds_of_day = nrlmsise00::drivers::seconds_of_day(mjd);
+    let input = Input::consistent(
+        nrlmsise00::drivers::day_of_year(mjd),
+        seconds_of_day,
+        position.altitude_m / 1e3,
+        position.latitude_deg(),
+        position.longitude_deg(),
+        space_weather.f107a,
+        space_weather.f107,
+        MagneticActivity::Daily {
+            ap: space_weather.ap,
+        },
+    );
+    model().gtd7d(&input).total_mass
+}
+
+fn model() -> &'static Model {
+    static MODEL: std::sync::OnceLock<Model> = std::sync::OnceLock::new();
+    MODEL.get_or_init(Model::new)
+}

@@ -1,0 +1,116 @@
+//! Gravity: the Earth's EGM2008 spherical-harmonic field and the Sun and Moon as point
+//! masses (the paper's Eq. 1, `a_centralbody` and `a_thirdbody`).
+
+use crate::EnvError;
+use nalgebra::Vector3;
+use satkit::earthgravity::Gravity;
+use std::sync::OnceLock;
+
+/// EGM2008 gravitational parameter, m³/s² (the model's own).
+pub const GM_EARTH_M3_S2: f64 = 3.986_004_415e14;
+/// EGM2008 reference radius, metres.
+pub const EGM2008_RADIUS_M: f64 = 6_378_136.3;
+/// Sun's gravitational parameter (DE421/IAU 2009), m³/s².
+pub const GM_SUN_M3_S2: f64 = 1.327_124_400_18e20;
+/// Moon's gravitational parameter (DE421), m³/s².
+pub const GM_MOON_M3_S2: f64 = 4.902_800_066e12;
+/// Smallest spherical-harmonic degree accepted (degree 2 brings in J2).
+pub const MIN_GRAVITY_DEGREE: usize = 2;
+/// Largest degree: the EGM2008 table embedded in satkit goes to 70.
+pub const MAX_GRAVITY_DEGREE: usize = 70;
+/// The default degree and order (MODEL.md: EGM2008 degree and order 8).
+pub const DEFAULT_GRAVITY_DEGREE: usize = 8;
+
+/// The Earth's gravity field to a chosen degree and order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EarthGravity {
+    degree: usize,
+    order: usize,
+}
+
+impl EarthGravity {
+    /// EGM2008 truncated at `degree` (order = degree), `2..=70`.
+    pub fn new(degree: usize) -> Result<Self, EnvError> {
+        Self::with_order(degree, degree)
+    }
+
+    /// EGM2008 truncated at `degree` and `order` (`order ≤ degree`; order 0 keeps only
+    /// the zonal terms).
+    pub fn with_order(degree: usize, order: usize) -> Result<Self, EnvError> {
+        if !(MIN_GRAVITY_DEGREE..=MAX_GRAVITY_DEGREE).contains(&degree) {
+            return Err(EnvError::GravityDegree {
+                degree,
+                min: MIN_GRAVITY_DEGREE,
+                max: MAX_GRAVITY_DEGREE,
+            });
+        }
+        Ok(Self {
+            degree,
+            order: order.min(degree),
+        })
+    }
+
+    /// The degree in use.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The order in use.
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// Gravitational acceleration (central term included) in ITRF, m/s², at an ITRF
+    /// position in metres. Montenbruck & Gill Eq. 3.33, as implemented by satkit with the
+    /// embedded EGM2008 coefficients (tide-free C20, as the ICGEM file gives it).
+    pub fn acceleration_itrf(&self, r_itrf_m: &Vector3<f64>) -> Vector3<f64> {
+        let position = satkit::Vector3::from_array([r_itrf_m.x, r_itrf_m.y, r_itrf_m.z]);
+        let a = egm2008().accel(&position, self.degree, self.order);
+        Vector3::new(a[0], a[1], a[2])
+    }
+}
+
+/// The EGM2008 coefficients compiled into satkit (to degree 70), parsed once.
+///
+/// Read from the embedded copy on purpose: satkit's own loader prefers a file in a data
+/// directory if one happens to exist, which would make results depend on the machine.
+fn egm2008() -> &'static Gravity {
+    static TABLE: OnceLock<Gravity> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let bytes = satkit::utils::embedded::get("EGM2008.gfc").expect("satkit embeds EGM2008.gfc");
+        Gravity::from_bytes(&bytes).expect("the embedded EGM2008.gfc parses")
+    })
+}
+
+impl Default for EarthGravity {
+    fn default() -> Self {
+        Self {
+            degree: DEFAULT_GRAVITY_DEGREE,
+            order: DEFAULT_GRAVITY_DEGREE,
+        }
+    }
+}
+
+/// Point-mass third-body acceleration on a satellite in a geocentric frame, including
+/// the indirect term (the body's pull on the Earth): `GM (d/|d|³ − s/|s|³)` with
+/// `s` the body's geocentric position and `d = s − r` (Montenbruck & Gill Eq. 3.37).
+pub fn third_body_acceleration(
+    r_sat_m: &Vector3<f64>,
+    r_body_m: &Vector3<f64>,
+    gm_m3_s2: f64,
+) -> Vector3<f64> {
+    let d = r_body_m - r_sat_m;
+    let d_norm = d.norm();
+    let s_norm = r_body_m.norm();
+    gm_m3_s2 * (d / (d_norm * d_norm * d_norm) - r_body_m / (s_norm * s_norm * s_norm))
+}
+
+/// Sun plus Moon point-mass acceleration in GCRF, m/s².
+pub fn sun_moon_acceleration(
+    r_sat_gcrf_m: &Vector3<f64>,
+    sun_gcrf_m: &Vector3<f64>,
+    moon_gcrf_m: &Vector3<f64>,
+) -> Vector3<f64> {
+    third_body_acceleration(r_sat_gcrf_m, sun_gcrf_m, GM_SUN_M3_S2)
+        + third_body_acceleration(r_sat_gcrf_m, moon_gcrf_m, GM_MOON_M3_S2)
+}

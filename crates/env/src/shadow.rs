@@ -1,0 +1,78 @@
+//! Dual-cone (umbra/penumbra) shadow: the fraction of the solar disk a satellite sees
+//! past the Earth and the Moon (the eclipse factor that scales the SRP of Eqs. 5–8).
+
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+
+/// Solar radius, metres (IAU nominal 6.957e8 m, rounded as in Montenbruck & Gill).
+pub const SUN_RADIUS_M: f64 = 6.96e8;
+/// Earth radius used for the shadow cone (a sphere of the WGS-84 equatorial radius).
+pub const EARTH_SHADOW_RADIUS_M: f64 = 6_378_137.0;
+/// Moon's mean radius, metres.
+pub const MOON_RADIUS_M: f64 = 1_737_400.0;
+
+/// The fraction of the Sun's disk not hidden by one spherical occulting body, seen from
+/// the satellite: 1 in full Sun, 0 in the umbra, between in the penumbra (or annular).
+///
+/// Montenbruck & Gill, *Satellite Orbits* §3.4.2: with `a` and `b` the apparent radii of
+/// the Sun and the body and `c` their apparent separation, the hidden part is the area
+/// where two disks of radii `a` and `b`, `c` apart, overlap.
+pub fn visible_fraction(
+    r_sat_m: &Vector3<f64>,
+    r_sun_m: &Vector3<f64>,
+    r_body_m: &Vector3<f64>,
+    body_radius_m: f64,
+) -> f64 {
+    let to_sun = r_sun_m - r_sat_m;
+    let to_body = r_body_m - r_sat_m;
+    let (sun_distance, body_distance) = (to_sun.norm(), to_body.norm());
+    if body_distance <= body_radius_m {
+        // Inside the body: no light at all.
+        return 0.0;
+    }
+    let a = (SUN_RADIUS_M / sun_distance).min(1.0).asin();
+    let b = (body_radius_m / body_distance).asin();
+    let c = (to_sun.dot(&to_body) / (sun_distance * body_distance))
+        .clamp(-1.0, 1.0)
+        .acos();
+    // A body farther than the Sun cannot shade it.
+    if a + b <= c || body_distance >= sun_distance {
+        1.0
+    } else if c <= b - a {
+        0.0
+    } else if c <= a - b {
+        1.0 - (b * b) / (a * a)
+    } else {
+        let x = (c * c + a * a - b * b) / (2.0 * c);
+        let y = (a * a - x * x).max(0.0).sqrt();
+        let hidden = a * a * (x / a).clamp(-1.0, 1.0).acos()
+            + b * b * ((c - x) / b).clamp(-1.0, 1.0).acos()
+            - c * y;
+        (1.0 - hidden / (PI * a * a)).clamp(0.0, 1.0)
+    }
+}
+
+/// The shadow fractions from the Earth and the Moon, and their product (the one the SRP
+/// is scaled by; 1 = full Sun).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowFraction {
+    /// Fraction of the disk visible past the Earth.
+    pub earth: f64,
+    /// Fraction of the disk visible past the Moon.
+    pub moon: f64,
+}
+
+impl ShadowFraction {
+    /// Both fractions for a satellite, Sun and Moon in one geocentric frame (metres).
+    pub fn new(r_sat_m: &Vector3<f64>, r_sun_m: &Vector3<f64>, r_moon_m: &Vector3<f64>) -> Self {
+        Self {
+            earth: visible_fraction(r_sat_m, r_sun_m, &Vector3::zeros(), EARTH_SHADOW_RADIUS_M),
+            moon: visible_fraction(r_sat_m, r_sun_m, r_moon_m, MOON_RADIUS_M),
+        }
+    }
+
+    /// The combined fraction: the Earth's times the Moon's.
+    pub fn total(&self) -> f64 {
+        self.earth * self.moon
+    }
+}
