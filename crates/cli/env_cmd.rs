@@ -10,7 +10,7 @@ use std::io::{BufRead, Write};
 
 /// Arguments of `sail env`.
 #[derive(Args, Debug)]
-#[command(after_help = "\
+#[command(allow_negative_numbers = true, after_help = "\
 Examples:
   sail env --utc 2024-07-11T02:00:00Z --geodetic 10,20,700000
   sail env --utc 2024-07-11T02:00:00Z --gcrf 7078140,0,0 --f107 150 --f107a 150 --ap 4

@@ -369,22 +369,36 @@ def main():
         })
     print("max |SH(2,0) - closed-form J2| = %.3e m/s^2" % max_j2)
 
-    # (c) Pbar_nm from the recursion versus mpmath.legenp (Ferrers function,
-    # which carries the Condon-Shortley phase (-1)^m) times the 4-pi
-    # normalisation sqrt((2-delta_m0)(2n+1)(n-m)!/(n+m)!).
+    # (c) Pbar_nm from the recursion versus an explicit closed form:
+    # P_n(t) = 2^-n sum_k (-1)^k C(n,k) C(2n-2k,n) t^(n-2k) with exact integer
+    # coefficients, differentiated m times exactly, times (1-t^2)^(m/2) and the
+    # 4-pi normalisation sqrt((2-delta_m0)(2n+1)(n-m)!/(n+m)!); evaluated at
+    # 100 digits.  (No Condon-Shortley phase, as in geodesy.)
     modL = Model(mp, head, coef, 70, 70)
     max_leg = mpmath.mpf(0)
     for lat in (0.0, 12.5, -37.0, 64.0, 89.9, -89.0):
         t = mpmath.sin(mpmath.radians(lat))
         u = mpmath.cos(mpmath.radians(lat))
         P = modL.legendre(t, u)
-        for n in range(0, 71, 3):
-            for m in range(0, n + 1, 2):
-                norm = mpmath.sqrt((2 - (m == 0)) * (2 * n + 1)
-                                   * mpmath.factorial(n - m) / mpmath.factorial(n + m))
-                ref = norm * (-1) ** m * mpmath.legenp(n, m, t, zeroprec=400)
-                max_leg = max(max_leg, abs(P[n][m] - ref))
-    print("max |Pbar recursion - mpmath.legenp normalised| = %.3e" % max_leg)
+        with mpmath.workdps(100):
+            t100 = mpmath.sin(mpmath.radians(mpmath.mpf(lat)))
+            u100 = mpmath.cos(mpmath.radians(mpmath.mpf(lat)))
+            for n in range(0, 71):
+                cpoly = {}
+                for k in range(n // 2 + 1):
+                    cpoly[n - 2 * k] = ((-1) ** k * math.comb(n, k)
+                                        * math.comb(2 * n - 2 * k, n))
+                for m in range(0, n + 1):
+                    val = mpmath.mpf(0)
+                    for j, cj in cpoly.items():
+                        if j >= m:
+                            val += (cj * math.perm(j, m)) * t100 ** (j - m)
+                    val = val / mpmath.mpf(2) ** n * u100 ** m
+                    norm = mpmath.sqrt(mpmath.mpf((2 - (m == 0)) * (2 * n + 1))
+                                       * math.factorial(n - m) / math.factorial(n + m))
+                    ref = norm * val
+                    max_leg = max(max_leg, abs(P[n][m] - ref))
+    print("max |Pbar recursion - explicit polynomial| = %.3e" % max_leg)
     assert max_leg < 1e-25, max_leg
     assert max_fd < 1e-10, max_fd
     assert max_j2 < 1e-15, max_j2
@@ -411,7 +425,7 @@ def main():
         "check_max_abs_mpmath_minus_float64_same_code_m_s2": max_f64,
         "check_max_rel_mpmath_minus_float64_same_code": max_f64_rel,
         "check_max_abs_sh_deg2_ord0_minus_closed_form_j2_m_s2": max_j2,
-        "check_max_abs_pbar_minus_mpmath_legenp_normalised": float(max_leg),
+        "check_max_abs_pbar_recursion_minus_explicit_polynomial_n_le_70": float(max_leg),
     }
     with open(os.path.join(HERE, "gravity.json"), "w") as f:
         json.dump({"description": "EGM2008 spherical-harmonic gravitational "

@@ -13,6 +13,7 @@ Packages (see README-ephem-frames.md for the exact pip freeze lines):
 Note: the PyPI package `de421` does NOT contain a .bsp file (only the legacy
 jplephem 1.x .npy arrays), so skyfield loads de421.bsp from `skyfield-data`.
 """
+import hashlib
 import json
 import os
 import warnings
@@ -111,6 +112,8 @@ def main():
                        "USNO Circular 179 eq. 2.6 series; DE421 is evaluated at TDB.",
         "generator": "make_sun_moon.py",
         "ephemeris": "JPL DE421 (de421.bsp from PyPI skyfield-data)",
+        "ephemeris_file_sha256": hashlib.sha256(open(bsp, "rb").read()).hexdigest(),
+        "ephemeris_file_size_bytes": os.path.getsize(bsp),
         "cross_check_max_diff_km_vs_de421_npy_package": max_cross_km,
         "records": recs,
     }
