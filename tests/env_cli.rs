@@ -5,7 +5,10 @@ use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
 fn sail(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sail")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_sail"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn sail_with_stdin(args: &[&str], stdin: &str) -> Output {
@@ -16,7 +19,12 @@ fn sail_with_stdin(args: &[&str], stdin: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
     child.wait_with_output().unwrap()
 }
 
@@ -25,14 +33,32 @@ fn stderr(o: &Output) -> String {
 }
 
 const KEYS: [&str; 15] = [
-    "utc", "r_gcrf_m", "r_itrf_m", "geodetic", "gcrf_to_itrf", "gravity_gcrf_m_s2",
-    "third_body_gcrf_m_s2", "sun_gcrf_m", "moon_gcrf_m", "shadow_fraction", "density_kg_m3",
-    "space_weather", "b_ned_t", "b_gcrf_t", "space_weather",
+    "utc",
+    "r_gcrf_m",
+    "r_itrf_m",
+    "geodetic",
+    "gcrf_to_itrf",
+    "gravity_gcrf_m_s2",
+    "third_body_gcrf_m_s2",
+    "sun_gcrf_m",
+    "moon_gcrf_m",
+    "shadow_fraction",
+    "density_kg_m3",
+    "space_weather",
+    "b_ned_t",
+    "b_gcrf_t",
+    "space_weather",
 ];
 
 #[test]
 fn single_point_prints_every_key_and_the_three_positions_agree() {
-    let out = sail(&["env", "--utc", "2024-07-11T02:00:00Z", "--geodetic", "10,20,700000"]);
+    let out = sail(&[
+        "env",
+        "--utc",
+        "2024-07-11T02:00:00Z",
+        "--geodetic",
+        "10,20,700000",
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in KEYS {
@@ -56,8 +82,19 @@ fn single_point_prints_every_key_and_the_three_positions_agree() {
 #[test]
 fn given_space_weather_is_used_and_reported() {
     let out = sail(&[
-        "env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "7078000,0,0", "--f107", "150",
-        "--f107a", "140", "--ap", "4", "--degree", "20",
+        "env",
+        "--utc",
+        "2024-07-11T02:00:00Z",
+        "--itrf",
+        "7078000,0,0",
+        "--f107",
+        "150",
+        "--f107a",
+        "140",
+        "--ap",
+        "4",
+        "--degree",
+        "20",
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -69,9 +106,11 @@ fn given_space_weather_is_used_and_reported() {
 #[test]
 fn batch_mode_writes_one_object_per_line() {
     let input = concat!(
-        r#"{"utc":"2024-07-11T02:00:00Z","geodetic":{"lat_deg":0,"lon_deg":0,"alt_m":700000}}"#, "\n",
+        r#"{"utc":"2024-07-11T02:00:00Z","geodetic":{"lat_deg":0,"lon_deg":0,"alt_m":700000}}"#,
         "\n",
-        r#"{"utc":"2024-07-12T02:00:00Z","gcrf_m":[7078140,0,0],"gravity_degree":4,"space_weather":{"f107":100,"f107a":100,"ap":10}}"#, "\n",
+        "\n",
+        r#"{"utc":"2024-07-12T02:00:00Z","gcrf_m":[7078140,0,0],"gravity_degree":4,"space_weather":{"f107":100,"f107a":100,"ap":10}}"#,
+        "\n",
     );
     let out = sail_with_stdin(&["env", "--batch", "-"], input);
     assert!(out.status.success(), "{}", stderr(&out));
@@ -87,12 +126,50 @@ fn batch_mode_writes_one_object_per_line() {
 #[test]
 fn bad_input_is_one_clear_message_and_a_non_zero_exit() {
     let cases: [(&[&str], &str); 6] = [
-        (&["env", "--utc", "yesterday", "--itrf", "7e6,0,0"], "cannot read the time"),
-        (&["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "1e6,0,0"], "inside the Earth"),
-        (&["env", "--utc", "1900-01-01T00:00:00Z", "--itrf", "7e6,0,0"], "no space weather"),
-        (&["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "7e6,0,0", "--degree", "71"], "gravity degree 71"),
-        (&["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "7e6,0"], "three comma-separated"),
-        (&["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "7e6,0,0", "--f107", "-5", "--f107a", "100", "--ap", "3"], "f107 = -5"),
+        (
+            &["env", "--utc", "yesterday", "--itrf", "7e6,0,0"],
+            "cannot read the time",
+        ),
+        (
+            &["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "1e6,0,0"],
+            "inside the Earth",
+        ),
+        (
+            &["env", "--utc", "1900-01-01T00:00:00Z", "--itrf", "7e6,0,0"],
+            "no space weather",
+        ),
+        (
+            &[
+                "env",
+                "--utc",
+                "2024-07-11T02:00:00Z",
+                "--itrf",
+                "7e6,0,0",
+                "--degree",
+                "71",
+            ],
+            "gravity degree 71",
+        ),
+        (
+            &["env", "--utc", "2024-07-11T02:00:00Z", "--itrf", "7e6,0"],
+            "three comma-separated",
+        ),
+        (
+            &[
+                "env",
+                "--utc",
+                "2024-07-11T02:00:00Z",
+                "--itrf",
+                "7e6,0,0",
+                "--f107",
+                "-5",
+                "--f107a",
+                "100",
+                "--ap",
+                "3",
+            ],
+            "f107 = -5",
+        ),
     ];
     for (args, expected) in cases {
         let out = sail(args);
@@ -107,13 +184,18 @@ fn bad_input_is_one_clear_message_and_a_non_zero_exit() {
 #[test]
 fn batch_errors_name_the_line() {
     let input = concat!(
-        r#"{"utc":"2024-07-11T02:00:00Z","itrf_m":[7078000,0,0]}"#, "\n",
-        r#"{"utc":"2024-07-11T02:00:00Z","itrf_m":[7078000,0,0],"colour":"red"}"#, "\n",
+        r#"{"utc":"2024-07-11T02:00:00Z","itrf_m":[7078000,0,0]}"#,
+        "\n",
+        r#"{"utc":"2024-07-11T02:00:00Z","itrf_m":[7078000,0,0],"colour":"red"}"#,
+        "\n",
     );
     let out = sail_with_stdin(&["env", "--batch", "-"], input);
     assert!(!out.status.success());
     let message = stderr(&out);
-    assert!(message.contains("-:2:") && message.contains("colour"), "{message}");
+    assert!(
+        message.contains("-:2:") && message.contains("colour"),
+        "{message}"
+    );
     // The good line before it was still written.
     assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 1);
 }

@@ -10,7 +10,9 @@ use std::io::{BufRead, Write};
 
 /// Arguments of `sail env`.
 #[derive(Args, Debug)]
-#[command(allow_negative_numbers = true, after_help = "\
+#[command(
+    allow_negative_numbers = true,
+    after_help = "\
 Examples:
   sail env --utc 2024-07-11T02:00:00Z --geodetic 10,20,700000
   sail env --utc 2024-07-11T02:00:00Z --gcrf 7078140,0,0 --f107 150 --f107a 150 --ap 4
@@ -19,7 +21,8 @@ Examples:
                                       {f107, f107a, ap}, gravity_degree; '-' reads stdin)
 
 Without --f107/--f107a/--ap the historical record for the date is used (the previous
-day's observed F10.7, the 81-day centred F10.7A and the day's Ap).")]
+day's observed F10.7, the 81-day centred F10.7A and the day's Ap)."
+)]
 pub struct EnvArgs {
     /// UTC time, RFC 3339 (e.g. 2024-07-11T02:00:00Z).
     #[arg(long, required_unless_present = "batch")]

@@ -3,6 +3,8 @@
 //! A thin command line over the library crates; each subcommand lives in its own module.
 
 mod env_cmd;
+mod run_cmd;
+mod scenario_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -19,12 +21,19 @@ struct Cli {
 enum Command {
     /// Print what every environment model returns at one time and place, as JSON.
     Env(env_cmd::EnvArgs),
+    /// List or show the scenario presets.
+    #[command(subcommand)]
+    Scenario(scenario_cmd::ScenarioCommand),
+    /// Run one simulation (Model A or B) and report its metrics.
+    Run(run_cmd::RunArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Env(args) => env_cmd::run(&args),
+        Command::Scenario(command) => scenario_cmd::run(&command),
+        Command::Run(args) => run_cmd::run_command(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -6,18 +6,17 @@ Model: the Sun is a sphere of radius RS, the Earth a sphere of radius RE centred
 at the origin, the Moon a sphere of radius RM; uniform brightness per unit solid
 angle (no limb darkening).  The apparent solar disk seen from the satellite is
 the spherical cap of half-angle alpha = asin(RS / |r_sun - r_sat|) around the
-Sun direction.  It is sampled on a deterministic concentric equal-solid-angle
-grid: ring k = 0..K-1 spans rho in [k/K, (k+1)/K] with 1 - cos(theta) =
-(1 - cos alpha) rho^2, and has 3(2k+1) cells of equal azimuth width (all cells
-have the same solid angle and are nearly square); one ray per cell through its
-midpoint (rho_mid, psi_mid), N = 3 K^2 rays.  A ray from the satellite along d
-is blocked by a body (centre c, radius R) if it meets that sphere at a distance
-t > 0 before it meets the Sun sphere.  fraction_earth / fraction_moon = share of
+Sun direction.  It is sampled by N deterministic Vogel-spiral rays of equal
+solid angle: ray i = 0..N-1 at 1 - cos(theta_i) = (1 - cos alpha)(i + 0.5)/N and
+azimuth psi_i = 2 pi frac(i (3 - sqrt 5)/2) (golden angle); N = 16e6.  (A
+concentric ring grid was tried first and rejected: it aliases when an occulting
+limb is concentric with the rings, e.g. a centred annular Moon eclipse.)  A ray
+from the satellite along d is blocked by a body (centre c, radius R) if it meets
+that sphere at a distance t > 0 before it meets the Sun sphere.  fraction_earth / fraction_moon = share of
 rays not blocked by the Earth / the Moon; fraction = share blocked by neither.
 
 Checks (recorded in the JSON 'meta'):
-  * grid refinement: K = 2400 (17.3e6 rays, reported values) vs K = 1200
-    (4.3e6) and K = 1697 (8.6e6);
+  * sample-count change: N = 16e6 (reported values) vs N = 4e6 and 8e6;
   * exact solid-angle fraction from the closed-form area of intersection of two
     spherical caps (evaluated in mpmath, 50 digits);
   * the usual flat-disk circle-overlap formula (Montenbruck & Gill 3.4.2) with
@@ -40,8 +39,8 @@ RE = 6378137.0
 RM = 1737400.0
 AU = 149597870700.0
 RSAT = 7078137.0  # geocentric LEO radius (m) = RE + 700 km
-K_MAIN = 2400
-K_CHECK = (1200, 1697)
+N_MAIN = 16_000_000
+N_CHECK = (4_000_000, 8_000_000)
 
 
 def unit(v):
@@ -72,7 +71,9 @@ def hit_distance(d, w, R):
     return t
 
 
-def integrate(r_sat, r_sun, r_moon, K):
+def integrate(r_sat, r_sun, r_moon, N):
+    """Ray counting over N Vogel-spiral (golden-angle) equal-solid-angle
+    samples of the solar cap."""
     r_sat = np.asarray(r_sat, float)
     ws = np.asarray(r_sun, float) - r_sat
     we = -r_sat
@@ -82,40 +83,27 @@ def integrate(r_sat, r_sun, r_moon, K):
     e1, e2 = basis(s)
     alpha = math.asin(RS / D)
     omc = 2.0 * math.sin(alpha / 2.0) ** 2  # 1 - cos(alpha), no cancellation
-    n_tot = 0
+    c_turn = (3.0 - math.sqrt(5.0)) / 2.0   # golden angle / (2 pi)
     n_e = 0
     n_m = 0
     n_any = 0
-    golden = (math.sqrt(5.0) - 1.0) / 2.0
-    k0 = 0
-    while k0 < K:
-        k1 = min(K, k0 + max(1, 400000 // (6 * k0 + 3)))
-        ks = np.arange(k0, k1)
-        counts = 3 * (2 * ks + 1)
-        kk = np.repeat(ks, counts)
-        # index within ring
-        starts = np.cumsum(counts) - counts
-        j = np.arange(kk.size) - np.repeat(starts, counts)
-        nk = np.repeat(counts, counts)
-        rho = (kk + 0.5) / K
-        u = omc * rho * rho                      # 1 - cos(theta)
+    CH = 2_000_000
+    for i0 in range(0, N, CH):
+        i = np.arange(i0, min(N, i0 + CH), dtype=np.float64)
+        u = omc * (i + 0.5) / N                  # 1 - cos(theta), equal area
         cth = 1.0 - u
         sth = np.sqrt(u * (2.0 - u))
-        off = np.mod(kk * golden, 1.0)
-        psi = 2.0 * math.pi * (j + 0.5 + off) / nk
+        psi = 2.0 * math.pi * np.mod(i * c_turn, 1.0)
         d = (cth[:, None] * s[None, :]
              + (sth * np.cos(psi))[:, None] * e1[None, :]
              + (sth * np.sin(psi))[:, None] * e2[None, :])
         ts = hit_distance(d, ws, RS)
         be = hit_distance(d, we, RE) < ts
         bm = hit_distance(d, wm, RM) < ts
-        n_tot += d.shape[0]
         n_e += int(be.sum())
         n_m += int(bm.sum())
         n_any += int((be | bm).sum())
-        k0 = k1
-    assert n_tot == 3 * K * K
-    return 1.0 - n_e / n_tot, 1.0 - n_m / n_tot, 1.0 - n_any / n_tot
+    return 1.0 - n_e / N, 1.0 - n_m / N, 1.0 - n_any / N
 
 
 def cap_fraction_exact(r_sat, r_sun, c_body, R_body):
@@ -289,10 +277,10 @@ def main():
     max_exact = 0.0
     max_flat = 0.0
     for kind, r, s, m in cases():
-        fe, fm, f = integrate(r, s, m, K_MAIN)
+        fe, fm, f = integrate(r, s, m, N_MAIN)
         dref = 0.0
-        for Kc in K_CHECK:
-            fe2, fm2, f2 = integrate(r, s, m, Kc)
+        for Nc in N_CHECK:
+            fe2, fm2, f2 = integrate(r, s, m, Nc)
             dref = max(dref, abs(fe - fe2), abs(fm - fm2), abs(f - f2))
         ee = cap_fraction_exact(r, s, np.zeros(3), RE)
         em = cap_fraction_exact(r, s, m, RM)
@@ -320,12 +308,13 @@ def main():
     meta = {
         "sun_radius_m": RS, "earth_radius_m": RE, "moon_radius_m": RM,
         "satellite_radius_m_earth_cases": RSAT,
-        "samples_main": 3 * K_MAIN * K_MAIN,
-        "grid": "concentric equal-solid-angle grid on the solar cap, K=%d rings, "
-                "3(2k+1) cells in ring k, one ray per cell midpoint" % K_MAIN,
+        "samples_main": N_MAIN,
+        "grid": "Vogel (golden-angle) spiral, equal solid angle: sample i = "
+                "0..N-1 at 1-cos(theta) = (1-cos alpha)(i+0.5)/N, "
+                "psi = 2 pi frac(i (3-sqrt 5)/2)",
         "weighting": "uniform per unit solid angle (no limb darkening, no cos "
                      "factor; the cos factor changes results by < 2e-5 relative)",
-        "max_abs_diff_vs_K_%s" % "_".join(str(k) for k in K_CHECK): max_ref,
+        "max_abs_diff_vs_N_%s" % "_".join(str(k) for k in N_CHECK): max_ref,
         "max_abs_fraction_minus_product": max_prod,
         "max_abs_numerical_minus_exact_spherical_cap": max_exact,
         "max_abs_exact_spherical_cap_minus_flat_disk_formula": max_flat,

@@ -1,0 +1,85 @@
+//! The paper's headline behaviour under the `paper` preset, and the fast environment path
+//! against the exact one.
+
+use sail_dynamics::scenario::Fidelity;
+use sail_dynamics::{run, MetricsObserver, RunMetrics, RunStatus, Scenario};
+
+fn metrics_of(s: &Scenario) -> RunMetrics {
+    let mut observer = MetricsObserver::new(s);
+    let summary = run(s, &mut observer).unwrap();
+    assert_eq!(summary.status, RunStatus::Completed, "{summary:?}");
+    observer.finish()
+}
+
+#[test]
+fn model_a_saturates_the_x_wheel_between_44_and_52_hours() {
+    let m = metrics_of(&Scenario::preset("paper-model-a").unwrap());
+    let t_x_h = m.saturation_time_s[0].expect("X saturates") / 3600.0;
+    assert!((44.0..52.0).contains(&t_x_h), "X saturates at {t_x_h} h");
+    // X is the first to go (§4.2).
+    for axis in 1..3 {
+        assert!(m.saturation_time_s[axis].is_none_or(|t| t / 3600.0 >= t_x_h));
+    }
+}
+
+#[test]
+fn model_b_offloads_at_least_three_times_without_saturating_x_or_y() {
+    let m = metrics_of(&Scenario::preset("paper-model-b").unwrap());
+    let completed = m.offloads.iter().filter(|w| w.end_s.is_some()).count();
+    assert!(completed >= 3, "{:?}", m.offloads);
+    assert!(
+        m.saturation_time_s[0].is_none() && m.saturation_time_s[1].is_none(),
+        "{:?}",
+        m.saturation_time_s
+    );
+    assert!(
+        m.rcd_torque_max_nm[0] > 5e-6 && m.rcd_torque_max_nm[0] < 7.7e-6,
+        "{:?}",
+        m.rcd_torque_max_nm
+    );
+}
+
+/// MODEL.md / issue: every approximation of the fast path stays within 1 % of the exact
+/// path on saturation times, offload durations, Sun-mode share and maximum wheel speeds,
+/// with the same number of offloads.
+#[test]
+fn fast_environment_matches_the_exact_path_within_one_percent() {
+    for name in ["paper-model-a", "paper-model-b"] {
+        let fast = Scenario::preset(name).unwrap();
+        let mut exact = fast.clone();
+        exact.environment.fidelity = Fidelity::Exact;
+        let (f, e) = (metrics_of(&fast), metrics_of(&exact));
+        let close = |a: f64, b: f64, what: &str| {
+            let relative = (a - b).abs() / b.abs().max(1e-300);
+            assert!(
+                relative < 0.01,
+                "{name} {what}: fast {a} exact {b} ({relative:e})"
+            );
+        };
+        for axis in 0..3 {
+            match (f.saturation_time_s[axis], e.saturation_time_s[axis]) {
+                (Some(a), Some(b)) => close(a, b, "saturation time"),
+                (None, None) => {}
+                other => panic!("{name} axis {axis}: saturation {other:?}"),
+            }
+            close(
+                f.wheel_speed_max_abs_rad_s[axis],
+                e.wheel_speed_max_abs_rad_s[axis],
+                "max wheel speed",
+            );
+        }
+        assert_eq!(f.offloads.len(), e.offloads.len(), "{name}");
+        for (a, b) in f.offloads.iter().zip(&e.offloads) {
+            if let (Some(ae), Some(be)) = (a.end_s, b.end_s) {
+                close(ae - a.start_s, be - b.start_s, "offload duration");
+            }
+        }
+        if e.sun_mode_fraction > 0.0 {
+            close(
+                f.sun_mode_fraction,
+                e.sun_mode_fraction,
+                "Sun-mode fraction",
+            );
+        }
+    }
+}
