@@ -6,8 +6,12 @@
 //! - the precession-nutation matrix `Q(t)` is tabulated hourly and interpolated (< 1e-10 rad);
 //!   the Earth rotation angle is always exact;
 //! - the Sun and Moon are tabulated every 10 minutes and interpolated linearly;
+//! - the Earth's field is point mass + J2 at every stage, with the rest of EGM2008
+//!   (degree 2 sectorial and up) evaluated once per control step and held;
 //! - density and magnetic field are evaluated every `slow_update_s` at the position a
-//!   two-body prediction puts the spacecraft at, and interpolated linearly in between.
+//!   two-body prediction puts the spacecraft at, and interpolated linearly in between;
+//!   the magnetic field at the date (the WMM's secular variation is < 0.3 nT a day) and
+//!   the space weather once per UTC day.
 
 use crate::scenario::{Fidelity, Scenario, SpaceWeatherSource};
 use nalgebra::{Matrix3, Vector3};
@@ -18,8 +22,9 @@ use sail_env::{
 
 /// Sun and Moon table spacing in `fast` fidelity, seconds.
 const EPHEMERIS_TABLE_STEP_S: f64 = 600.0;
-/// Precession-nutation table spacing in `fast` fidelity, seconds.
-const PRECESSION_TABLE_STEP_S: f64 = 3600.0;
+/// Precession-nutation table spacing in `fast` fidelity, seconds (interpolation within
+/// 1e-8 rad of the series, see `PrecessionNutationTable`).
+const PRECESSION_TABLE_STEP_S: f64 = 21_600.0;
 
 /// What the environment gives the equations of motion at one instant.
 pub struct Conditions {
@@ -54,6 +59,7 @@ pub struct EnvironmentModel {
     precession: Option<PrecessionNutationTable>,
     ephemeris: Vec<(Vector3<f64>, Vector3<f64>)>,
     slow: (SlowNode, SlowNode),
+    space_weather_day: std::cell::Cell<Option<(f64, SpaceWeather)>>,
 }
 
 impl EnvironmentModel {
@@ -100,6 +106,7 @@ impl EnvironmentModel {
             }),
             ephemeris,
             slow: (empty, empty),
+            space_weather_day: std::cell::Cell::new(None),
         })
     }
 
@@ -132,15 +139,36 @@ impl EnvironmentModel {
         (a.0 + (b.0 - a.0) * w, a.1 + (b.1 - a.1) * w)
     }
 
-    /// Earth gravity (EGM2008) plus, if on, the Sun and Moon, GCRF, m/s².
+    /// In `fast` fidelity, the part of EGM2008 beyond point mass + J2 at an ITRF
+    /// position, to be held over a control step; `None` in `exact` fidelity.
+    pub fn gravity_residual_itrf(
+        &self,
+        r_gcrf_m: &Vector3<f64>,
+        m: &Matrix3<f64>,
+    ) -> Option<Vector3<f64>> {
+        (self.fidelity == Fidelity::Fast).then(|| {
+            let r_itrf = m * r_gcrf_m;
+            self.gravity.acceleration_itrf(&r_itrf)
+                - gravity::point_mass_j2_acceleration_itrf(&r_itrf)
+        })
+    }
+
+    /// Earth gravity (EGM2008: in full, or point mass + J2 plus a held `residual_itrf`)
+    /// plus, if on, the Sun and Moon, GCRF, m/s².
     pub fn gravity_gcrf(
         &self,
         r_gcrf_m: &Vector3<f64>,
         m: &Matrix3<f64>,
+        residual_itrf: Option<&Vector3<f64>>,
         sun: &Vector3<f64>,
         moon: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let earth = m.transpose() * self.gravity.acceleration_itrf(&(m * r_gcrf_m));
+        let r_itrf = m * r_gcrf_m;
+        let earth_itrf = match residual_itrf {
+            Some(residual) => gravity::point_mass_j2_acceleration_itrf(&r_itrf) + residual,
+            None => self.gravity.acceleration_itrf(&r_itrf),
+        };
+        let earth = m.transpose() * earth_itrf;
         if self.third_body {
             earth + gravity::sun_moon_acceleration(r_gcrf_m, sun, moon)
         } else {
@@ -167,15 +195,32 @@ impl EnvironmentModel {
         let geodetic = Geodetic::from_itrf(&r_itrf);
         let space_weather = match self.fixed_space_weather {
             Some(sw) => sw,
-            None => SpaceWeather::historical(&epoch)?,
+            None => self.historical_space_weather(&epoch)?,
         };
         let density = atmosphere::density_kg_m3(&epoch, &geodetic, &space_weather);
-        let b = if self.magnetic_field {
-            m.transpose() * magnetic::field_itrf_t(&epoch, &geodetic)?
-        } else {
+        let b = if !self.magnetic_field {
             Vector3::zeros()
+        } else {
+            let b_ned = match self.fidelity {
+                Fidelity::Exact => magnetic::field_ned_t(&epoch, &geodetic)?,
+                Fidelity::Fast => magnetic::field_ned_t_on_date(&epoch, &geodetic)?,
+            };
+            m.transpose() * (geodetic.ned_to_itrf() * b_ned)
         };
         Ok((density, b))
+    }
+
+    /// The record's drivers for the UTC day of `epoch` (they change once a day), cached.
+    fn historical_space_weather(&self, epoch: &Epoch) -> Result<SpaceWeather, EnvError> {
+        let day = epoch.mjd_utc().floor();
+        if let Some((cached_day, sw)) = self.space_weather_day.get() {
+            if cached_day == day {
+                return Ok(sw);
+            }
+        }
+        let sw = SpaceWeather::historical(epoch)?;
+        self.space_weather_day.set(Some((day, sw)));
+        Ok(sw)
     }
 
     /// In `fast` fidelity, starts a new slow segment at `t_s` (a node): its end value is

@@ -150,6 +150,7 @@ pub struct RunSummary {
 
 /// What stays constant over one control period.
 struct Held {
+    gravity_residual_itrf: Option<Vector3<f64>>,
     wheel_torque_nm: Vector3<f64>,
     wheel_momentum_nms: Vector3<f64>,
     rcd_on: Vec<bool>,
@@ -229,7 +230,13 @@ impl Plant<'_> {
         let c = attitude::dcm_icrf_to_body(&q_unit);
         let cond = env.conditions(t_s, &r)?;
         let m = &cond.gcrf_to_itrf;
-        let gravity = env.gravity_gcrf(&r, m, &cond.sun_gcrf_m, &cond.moon_gcrf_m);
+        let gravity = env.gravity_gcrf(
+            &r,
+            m,
+            held.gravity_residual_itrf.as_ref(),
+            &cond.sun_gcrf_m,
+            &cond.moon_gcrf_m,
+        );
 
         // SRP (Eqs. 5–9), shadowed by the Earth and the Moon.
         let to_sun = cond.sun_gcrf_m - r;
@@ -368,6 +375,7 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
     let mut mode = Mode::Earth;
     let mut saturated_seen = [false; 3];
     let mut held = Held {
+        gravity_residual_itrf: None,
         wheel_torque_nm: Vector3::zeros(),
         wheel_momentum_nms: Vector3::zeros(),
         rcd_on: vec![false; s.rcd.devices.len()],
@@ -400,6 +408,7 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
                 return Ok(fail(k, format!("environment at t = {t} s: {e}")));
             }
         }
+        held.gravity_residual_itrf = env.gravity_residual_itrf(&r, &env.gcrf_to_itrf(t));
         // Mode logic on the previous step's wheel speeds (convention 9).
         let new_mode = control::next_mode(&s.modes, mode, &wheels.speed_rad_s);
         if new_mode != mode {

@@ -153,7 +153,11 @@ pub fn cirs_to_gcrf(epoch: &Epoch) -> Matrix3<f64> {
 
 /// `R3(ERA)`: the rotation from CIRS to TIRS (= ITRF without polar motion).
 pub fn cirs_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
-    let (sin_era, cos_era) = earth_rotation_angle_rad(epoch.mjd_ut1()).sin_cos();
+    r3_era(epoch.mjd_ut1())
+}
+
+fn r3_era(mjd_ut1: f64) -> Matrix3<f64> {
+    let (sin_era, cos_era) = earth_rotation_angle_rad(mjd_ut1).sin_cos();
     Matrix3::new(cos_era, sin_era, 0.0, -sin_era, cos_era, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -164,12 +168,16 @@ pub fn gcrf_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
 
 /// The precession-nutation matrix tabulated on a regular grid and interpolated.
 ///
-/// `Q(t)` moves by about 1e-7 rad an hour, almost linearly, so entry-wise linear
-/// interpolation between nodes an hour apart stays within 1e-10 rad of the series.
-/// The Earth-rotation factor is always evaluated exactly.
+/// `Q(t)` is precession (linear) plus nutation, whose shortest significant periods are
+/// 5.6 and 13.7 days, so entry-wise linear interpolation between nodes 6 hours apart stays
+/// within 1e-8 rad of the series (1 hour: 1e-10 rad). The Earth-rotation factor is always
+/// evaluated exactly; when no leap second falls inside the table, UT1 (= UTC) is counted
+/// from the start without calendar arithmetic.
 #[derive(Clone, Debug)]
 pub struct PrecessionNutationTable {
     start: Epoch,
+    start_mjd_ut1: f64,
+    leap_free: bool,
     step_s: f64,
     nodes: Vec<Matrix3<f64>>,
 }
@@ -178,11 +186,15 @@ impl PrecessionNutationTable {
     /// Tabulates `Q(t)` from `start` over `span_s` seconds every `step_s` seconds.
     pub fn new(start: Epoch, span_s: f64, step_s: f64) -> Self {
         let count = (span_s / step_s).ceil().max(1.0) as usize + 1;
-        let nodes = (0..count)
+        let nodes: Vec<Matrix3<f64>> = (0..count)
             .map(|k| cirs_to_gcrf(&start.plus_seconds(k as f64 * step_s)))
             .collect();
+        let end = start.plus_seconds((count - 1) as f64 * step_s);
+        let utc_span_s = (end.mjd_utc() - start.mjd_utc()) * crate::time::SECONDS_PER_DAY;
         Self {
             start,
+            start_mjd_ut1: start.mjd_ut1(),
+            leap_free: (utc_span_s - end.seconds_since(&start)).abs() < 1e-3,
             step_s,
             nodes,
         }
@@ -201,8 +213,12 @@ impl PrecessionNutationTable {
 
     /// The GCRF → ITRF rotation at `seconds` after the table start.
     pub fn gcrf_to_itrf_at(&self, seconds: f64) -> Matrix3<f64> {
-        let epoch = self.start.plus_seconds(seconds);
-        cirs_to_itrf(&epoch) * self.cirs_to_gcrf_at(seconds).transpose()
+        let mjd_ut1 = if self.leap_free {
+            self.start_mjd_ut1 + seconds / crate::time::SECONDS_PER_DAY
+        } else {
+            self.start.plus_seconds(seconds).mjd_ut1()
+        };
+        r3_era(mjd_ut1) * self.cirs_to_gcrf_at(seconds).transpose()
     }
 }
 

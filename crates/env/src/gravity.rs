@@ -14,6 +14,8 @@ pub const EGM2008_RADIUS_M: f64 = 6_378_136.3;
 pub const GM_SUN_M3_S2: f64 = 1.327_124_400_18e20;
 /// Moon's gravitational parameter (DE421), m³/s².
 pub const GM_MOON_M3_S2: f64 = 4.902_800_066e12;
+/// EGM2008's fully normalised C̄20 (tide-free), as in the embedded coefficient file.
+pub const EGM2008_C20: f64 = -4.841_651_437_908_15e-4;
 /// Smallest spherical-harmonic degree accepted (degree 2 brings in J2).
 pub const MIN_GRAVITY_DEGREE: usize = 2;
 /// Largest degree: the EGM2008 table embedded in satkit goes to 70.
@@ -68,6 +70,23 @@ impl EarthGravity {
         let a = egm2008().accel(&position, self.degree, self.order);
         Vector3::new(a[0], a[1], a[2])
     }
+}
+
+/// Point mass plus J2 (J2 = −√5·C̄20 of EGM2008) in ITRF, m/s²: the part of the field
+/// that changes fastest along an orbit, cheap enough to evaluate at every stage while
+/// the higher harmonics are held (see the simulator's `fast` fidelity).
+pub fn point_mass_j2_acceleration_itrf(r_itrf_m: &Vector3<f64>) -> Vector3<f64> {
+    let j2 = -(5.0_f64).sqrt() * EGM2008_C20;
+    let r2 = r_itrf_m.norm_squared();
+    let r = r2.sqrt();
+    let mu_r3 = GM_EARTH_M3_S2 / (r2 * r);
+    let k = 1.5 * j2 * (EGM2008_RADIUS_M * EGM2008_RADIUS_M) / r2;
+    let z2 = 5.0 * r_itrf_m.z * r_itrf_m.z / r2;
+    Vector3::new(
+        -mu_r3 * r_itrf_m.x * (1.0 + k * (1.0 - z2)),
+        -mu_r3 * r_itrf_m.y * (1.0 + k * (1.0 - z2)),
+        -mu_r3 * r_itrf_m.z * (1.0 + k * (3.0 - z2)),
+    )
 }
 
 /// The EGM2008 coefficients compiled into satkit (to degree 70), parsed once.

@@ -59,6 +59,13 @@ pub fn field_ned_t(epoch: &Epoch, position: &Geodetic) -> Result<Vector3<f64>, E
     Ok(field)
 }
 
+/// The main field at the date of `epoch` (its 00:00 UTC), local NED, tesla: one model
+/// evaluation instead of two. The secular variation is below 0.3 nT a day, so this is
+/// what the simulator's `fast` fidelity uses.
+pub fn field_ned_t_on_date(epoch: &Epoch, position: &Geodetic) -> Result<Vector3<f64>, EnvError> {
+    field_ned_t(&Epoch::from_mjd_utc(epoch.mjd_utc().floor()), position)
+}
+
 /// The field in ITRF, tesla: `C_NED→ECEF · B_NED` (Eq. 16, first factor).
 pub fn field_itrf_t(epoch: &Epoch, position: &Geodetic) -> Result<Vector3<f64>, EnvError> {
     Ok(position.ned_to_itrf() * field_ned_t(epoch, position)?)

@@ -160,13 +160,18 @@ fn gcrf_to_itrf_matches_erfa_c2t06a_to_5e_6_rad() {
 #[test]
 fn tabulated_precession_nutation_matches_the_series() {
     let start = Epoch::from_utc_str("2024-07-11T02:00:00Z").unwrap();
-    let table = frames::PrecessionNutationTable::new(start, 7.0 * 86_400.0, 3_600.0);
-    for k in 0..200 {
-        let seconds = k as f64 * 3_023.7;
-        let exact = frames::gcrf_to_itrf(&start.plus_seconds(seconds));
-        let residual = table.gcrf_to_itrf_at(seconds) * exact.transpose();
-        let angle = (residual - Matrix3::identity()).amax();
-        assert!(angle < 1e-9, "t = {seconds} s: {angle:e}");
+    for (step_s, tolerance) in [(3_600.0, 1e-9), (21_600.0, 1e-8)] {
+        let table = frames::PrecessionNutationTable::new(start, 7.0 * 86_400.0, step_s);
+        for k in 0..200 {
+            let seconds = k as f64 * 3_023.7;
+            let exact = frames::gcrf_to_itrf(&start.plus_seconds(seconds));
+            let residual = table.gcrf_to_itrf_at(seconds) * exact.transpose();
+            let angle = (residual - Matrix3::identity()).amax();
+            assert!(
+                angle < tolerance,
+                "step {step_s} s, t = {seconds} s: {angle:e}"
+            );
+        }
     }
 }
 
@@ -285,4 +290,26 @@ fn magnetic_field_refuses_dates_outside_wmm2020_and_wmm2025() {
     let err = magnetic::field_ned_t(&Epoch::from_utc_str("2019-06-01T00:00:00Z").unwrap(), &g)
         .unwrap_err();
     assert!(err.to_string().contains("World Magnetic Model"), "{err}");
+}
+
+#[test]
+fn point_mass_plus_j2_matches_the_analytic_j2_reference() {
+    for r in records("gravity_j2.json") {
+        let ours = sail_env::gravity::point_mass_j2_acceleration_itrf(&vec3(&r, "itrf_m"));
+        let error = (ours - vec3(&r, "accel_itrf_m_s2")).norm();
+        assert!(error < 1e-9, "{r}: error {error:e} m/s²");
+    }
+}
+
+#[test]
+fn the_field_on_the_date_is_within_a_day_of_secular_variation() {
+    let g = Geodetic::from_degrees(30.0, 40.0, 700e3);
+    let noon = Epoch::from_utc_str("2024-07-11T12:00:00Z").unwrap();
+    let exact = magnetic::field_ned_t(&noon, &g).unwrap();
+    let on_date = magnetic::field_ned_t_on_date(&noon, &g).unwrap();
+    assert!(
+        (exact - on_date).amax() < 0.3e-9,
+        "{}",
+        (exact - on_date).amax()
+    );
 }
