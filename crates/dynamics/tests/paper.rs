@@ -56,12 +56,23 @@ fn fast_environment_matches_the_exact_path_within_one_percent() {
                 "{name} {what}: fast {a} exact {b} ({relative:e})"
             );
         };
-        for axis in 0..3 {
-            match (f.saturation_time_s[axis], e.saturation_time_s[axis]) {
-                (Some(a), Some(b)) => close(a, b, "saturation time"),
-                (None, None) => {}
-                other => panic!("{name} axis {axis}: saturation {other:?}"),
+        // The first saturation ends three-axis control (§4.2); what saturates after it
+        // depends on the tumble, which a 100 m shift of the initial position already
+        // moves by hours, so only the first is compared.
+        let first = |m: &RunMetrics| {
+            (0..3)
+                .filter_map(|axis| m.saturation_time_s[axis].map(|t| (t, axis)))
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+        };
+        match (first(&f), first(&e)) {
+            (Some((a, axis_a)), Some((b, axis_b))) => {
+                assert_eq!(axis_a, axis_b, "{name}: first saturated wheel");
+                close(a, b, "first saturation time");
             }
+            (None, None) => {}
+            other => panic!("{name}: saturation {other:?}"),
+        }
+        for axis in 0..3 {
             close(
                 f.wheel_speed_max_abs_rad_s[axis],
                 e.wheel_speed_max_abs_rad_s[axis],
