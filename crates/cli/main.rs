@@ -3,8 +3,10 @@
 //! A thin command line over the library crates; each subcommand lives in its own module.
 
 mod env_cmd;
+mod report_cmd;
 mod run_cmd;
 mod scenario_cmd;
+mod study_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -26,6 +28,12 @@ enum Command {
     Scenario(scenario_cmd::ScenarioCommand),
     /// Run one simulation (Model A or B) and report its metrics.
     Run(run_cmd::RunArgs),
+    /// Check, run, rerun and merge studies: many sampled runs in parallel, to Parquet.
+    #[command(subcommand)]
+    Study(study_cmd::StudyCommand),
+    /// Write a report with tables and figures: `sail report paper` reproduces the paper's
+    /// section 4 (Figs. 6–12, sensitivity cases 4.4.1–4.4.4).
+    Report(report_cmd::ReportArgs),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +42,8 @@ fn main() -> ExitCode {
         Command::Env(args) => env_cmd::run(&args),
         Command::Scenario(command) => scenario_cmd::run(&command),
         Command::Run(args) => run_cmd::run_command(&args),
+        Command::Study(command) => study_cmd::run(&command),
+        Command::Report(args) => report_cmd::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -30,7 +30,7 @@ pub struct RunArgs {
     /// Print the metrics as one JSON object instead of a summary.
     #[arg(long)]
     json: bool,
-    /// Write one row per control step to FILE (.csv).
+    /// Write one row per control step to FILE (.csv or .parquet).
     #[arg(long, value_name = "FILE")]
     timeseries: Option<String>,
 }
@@ -80,8 +80,8 @@ fn check_timeseries_target(path: &str) -> Result<()> {
         .extension()
         .and_then(|e| e.to_str())
         .unwrap_or("");
-    if extension != "csv" {
-        bail!("--timeseries {path}: the file name must end in .csv");
+    if !matches!(extension, "csv" | "parquet") {
+        bail!("--timeseries {path}: the file name must end in .csv or .parquet");
     }
     let parent = Path::new(path)
         .parent()
@@ -98,10 +98,28 @@ fn check_timeseries_target(path: &str) -> Result<()> {
 
 /// Writes the series to a temporary name beside `path` and renames it into place.
 fn write_timeseries(path: &str, series: &TimeSeries) -> Result<()> {
+    if path.ends_with(".parquet") {
+        return Ok(sail_table::write_parquet(
+            Path::new(path),
+            &series_table(series),
+        )?);
+    }
     let temporary = format!("{path}.partial");
     write_csv(&temporary, series).with_context(|| format!("cannot write {path}"))?;
     std::fs::rename(&temporary, path).with_context(|| format!("cannot write {path}"))?;
     Ok(())
+}
+
+/// The series as a Parquet table (every column a number).
+fn series_table(series: &TimeSeries) -> sail_table::Table {
+    let mut table = sail_table::Table::default();
+    for (name, values) in series.names.iter().zip(&series.columns) {
+        table.push(
+            name,
+            sail_table::ColumnData::F64(values.iter().copied().map(Some).collect()),
+        );
+    }
+    table
 }
 
 fn write_csv(path: &str, series: &TimeSeries) -> Result<()> {

@@ -131,11 +131,11 @@ pub fn dopri45<const N: usize>(
 mod tests {
     use super::*;
 
+    /// One step of a method on a scalar problem.
+    type Step = fn(&mut dyn FnMut(f64, &State<1>) -> State<1>, f64, &State<1>, f64) -> State<1>;
+
     /// y' = y over [0, 1]: the global error falls with the method's order.
-    fn global_error(
-        order_step: fn(&mut dyn FnMut(f64, &State<1>) -> State<1>, f64, &State<1>, f64) -> State<1>,
-        n: usize,
-    ) -> f64 {
+    fn global_error(order_step: Step, n: usize) -> f64 {
         let h = 1.0 / n as f64;
         let mut y = State::<1>::new(1.0);
         let mut f = |_t: f64, y: &State<1>| *y;

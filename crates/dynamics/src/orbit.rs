@@ -38,7 +38,7 @@ pub fn kepler_position(
 ) -> Vector3<f64> {
     let r0_norm = r0.norm();
     let a = 1.0 / (2.0 / r0_norm - v0.norm_squared() / gm_m3_s2);
-    if !(a > 0.0) {
+    if a.is_nan() || a <= 0.0 {
         return r0 + v0 * dt_s;
     }
     let n = (gm_m3_s2 / (a * a * a)).sqrt();

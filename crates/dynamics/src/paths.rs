@@ -121,19 +121,26 @@ fn kind(v: &Value) -> String {
     }
 }
 
-/// Writes `value` at `path` and checks the result with [`validate`].
+/// Writes `value` at `path` and checks the result with [`validate`]; on error the
+/// scenario is unchanged.
 ///
 /// An integer is accepted where a number is expected; a field's type is enforced by
 /// reading the whole scenario back.
 pub fn set(s: &mut Scenario, path: &str, value: Value) -> Result<(), PathError> {
+    let mut updated = s.clone();
+    set_unchecked(&mut updated, path, value)?;
+    validate(&updated)?;
+    *s = updated;
+    Ok(())
+}
+
+/// Writes `value` at `path`, enforcing the field's type but not [`validate`]: for
+/// callers that change several fields and validate once at the end.
+pub fn set_unchecked(s: &mut Scenario, path: &str, value: Value) -> Result<(), PathError> {
     let mut root = to_value(s);
     let place = slot(&mut root, path).ok_or_else(|| unknown(s, path))?;
     let expected = kind(place);
-    let value = match (&*place, value) {
-        (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
-        (Value::Integer(_), Value::Float(f)) if f.fract() == 0.0 => Value::Integer(f as i64),
-        (_, v) => v,
-    };
+    let value = coerce(place, value);
     let shown = value.to_string();
     *place = value;
     let updated: Scenario = root.try_into().map_err(|_| PathError::WrongType {
@@ -141,9 +148,21 @@ pub fn set(s: &mut Scenario, path: &str, value: Value) -> Result<(), PathError> 
         value: shown,
         expected,
     })?;
-    validate(&updated)?;
     *s = updated;
     Ok(())
+}
+
+/// Integers where numbers are expected (and whole numbers where integers are), also
+/// inside arrays.
+fn coerce(template: &Value, value: Value) -> Value {
+    match (template, value) {
+        (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
+        (Value::Integer(_), Value::Float(f)) if f.fract() == 0.0 => Value::Integer(f as i64),
+        (Value::Array(t), Value::Array(v)) if !t.is_empty() => {
+            Value::Array(v.into_iter().map(|x| coerce(&t[0], x)).collect())
+        }
+        (_, v) => v,
+    }
 }
 
 fn unknown(s: &Scenario, path: &str) -> PathError {

@@ -82,7 +82,8 @@ fn paths_set_fields_and_reject_what_is_not_allowed() {
 #[test]
 fn validation_names_the_field() {
     let base = Scenario::preset("paper-model-b").unwrap();
-    let cases: Vec<(Box<dyn Fn(&mut Scenario)>, &str)> = vec![
+    type Change = Box<dyn Fn(&mut Scenario)>;
+    let cases: Vec<(Change, &str)> = vec![
         (
             Box::new(|s| s.orbit.eccentricity = 1.2),
             "orbit.eccentricity",

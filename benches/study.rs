@@ -1,0 +1,96 @@
+//! Study throughput on 1 and 2 threads for 7-day Model B runs, the runner's own overhead
+//! per run, and peak memory for 200 against 2000 runs.
+//!
+//! `cargo bench --bench study`
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use sail_study::runner::{run_study, Progress, RunOptions};
+use sail_study::{Overrides, Study};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn study(runs: usize, days: f64) -> Study {
+    let text = format!(
+        r#"name = "bench"
+base = "paper-model-b"
+runs = {runs}
+seed = 1
+days = {days}
+sampler = {{ kind = "latin-hypercube" }}
+
+[[parameters]]
+path = "spacecraft.residual_dipole_a_m2"
+distribution = {{ kind = "vector-magnitude", magnitude = {{ kind = "uniform", min = 0.0, max = 0.1 }}, direction = "isotropic" }}
+"#
+    );
+    Study::from_text(&text, Path::new("bench.toml"), &Overrides::default()).unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sail-bench-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn run_once(s: &Study, threads: usize, name: &str) -> Duration {
+    let dir = scratch(name);
+    let opts = RunOptions {
+        out_dir: dir.clone(),
+        threads: Some(threads),
+        shard: (0, 1),
+        resume: false,
+    };
+    let started = Instant::now();
+    run_study(s, &opts, &Progress::default()).unwrap();
+    let elapsed = started.elapsed();
+    let _ = std::fs::remove_dir_all(&dir);
+    elapsed
+}
+
+fn throughput(c: &mut Criterion) {
+    let week = study(8, 7.0);
+    let mut group = c.benchmark_group("study of 8 runs, Model B 7 days");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(20));
+    for threads in [1, 2] {
+        group.bench_function(format!("{threads} thread(s)"), |b| {
+            b.iter_custom(|n| (0..n).map(|_| run_once(&week, threads, "tp")).sum())
+        });
+    }
+    group.finish();
+
+    // The runner's own cost: runs so short that the simulation is negligible.
+    let instant = study(200, 1e-4);
+    let mut group = c.benchmark_group("runner overhead");
+    group.sample_size(10);
+    group.bench_function("200 runs of 1e-4 days, 1 thread", |b| {
+        b.iter_custom(|n| (0..n).map(|_| run_once(&instant, 1, "ovh")).sum())
+    });
+    group.finish();
+}
+
+/// Peak resident memory of `sail study run` with 200 and 2000 short runs (printed, not
+/// asserted): the runner keeps one chunk of rows per worker, so it should not grow.
+fn peak_memory(_: &mut Criterion) {
+    let exe = env!("CARGO_BIN_EXE_sail");
+    for runs in [200, 2000] {
+        let dir = scratch(&format!("mem-{runs}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("s.toml");
+        std::fs::write(&file, format!("name = \"mem\"\nbase = \"paper-model-b\"\nruns = {runs}\nseed = 1\ndays = 0.02\nsampler = {{ kind = \"monte-carlo\" }}\n\n[[parameters]]\npath = \"spacecraft.mass_kg\"\ndistribution = {{ kind = \"uniform\", min = 4.0, max = 6.0 }}\n")).unwrap();
+        let out = Command::new("/usr/bin/env")
+            .args(["bash", "-c", &format!("command time -f %M {exe} study run {} --out {} --threads 2 2>&1 >/dev/null | tail -n 1", file.display(), dir.join("out").display())])
+            .output()
+            .unwrap();
+        println!(
+            "peak RSS, {runs} runs: {} KiB",
+            String::from_utf8_lossy(&out.stdout).trim()
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+criterion_group!(benches, throughput, peak_memory);
+criterion_main!(benches);

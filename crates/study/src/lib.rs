@@ -1,0 +1,26 @@
+//! # sail-study: many runs of the simulator, sampled, in parallel, to Parquet
+//!
+//! A [`Study`] is read from a TOML file ([`study`]): a base scenario, uncertain
+//! parameters with [`distributions`], a sampler ([`sampling`]) and derived fields
+//! ([`expr`]). Each run's scenario is a pure function of (study, run index), and its
+//! seed a hash of (study seed, run index), so [`runner`] can run chunks of runs in any
+//! order on any number of threads or machines and the Parquet values ([`output`]) come
+//! out the same. [`sensitivity`] turns Saltelli and Morris designs into indices.
+//!
+//! ```no_run
+//! use sail_study::{runner, Overrides, Study};
+//! let study = Study::load("studies/paper-dipole.toml".as_ref(), &Overrides::default()).unwrap();
+//! let opts = runner::RunOptions { out_dir: "results/paper-dipole".into(), threads: None, shard: (0, 1), resume: false };
+//! let manifest = runner::run_study(&study, &opts, &runner::Progress::default()).unwrap();
+//! println!("{} runs, {:?}", manifest.runs_present, manifest.status_counts);
+//! ```
+
+pub mod distributions;
+pub mod expr;
+pub mod output;
+pub mod runner;
+pub mod sampling;
+pub mod sensitivity;
+pub mod study;
+
+pub use study::{locate, Overrides, Study, StudyError};
