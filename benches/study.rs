@@ -4,6 +4,7 @@
 //! `cargo bench --bench study`
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use sail_dynamics::{run_with_tables, MetricsObserver, Scenario};
 use sail_study::runner::{run_study, Progress, RunOptions};
 use sail_study::{Overrides, Study};
 use std::path::{Path, PathBuf};
@@ -49,11 +50,27 @@ fn run_once(s: &Study, threads: usize, name: &str) -> Duration {
 }
 
 fn throughput(c: &mut Criterion) {
-    let week = study(8, 7.0);
-    let mut group = c.benchmark_group("study of 8 runs, Model B 7 days");
+    let week = study(48, 7.0);
+    let mut group = c.benchmark_group("study of 48 runs, Model B 7 days");
     group
         .sample_size(10)
-        .measurement_time(Duration::from_secs(20));
+        .measurement_time(Duration::from_secs(30));
+    // The same 48 simulations without the runner: the difference to "1 thread" is the
+    // runner's own cost (sampling, applying, validating, Parquet, bookkeeping).
+    let scenarios: Vec<Scenario> = (0..week.runs())
+        .map(|i| week.scenario_for(i).unwrap().0)
+        .collect();
+    // They share the environment tables, as the runner's runs do.
+    let tables = week.environment_tables();
+    group.bench_function("simulations alone (no runner)", |b| {
+        b.iter(|| {
+            for s in &scenarios {
+                let mut m = MetricsObserver::new(s);
+                run_with_tables(s, Some(tables.clone()), &mut m).unwrap();
+                std::hint::black_box(m.finish());
+            }
+        })
+    });
     for threads in [1, 2] {
         group.bench_function(format!("{threads} thread(s)"), |b| {
             b.iter_custom(|n| (0..n).map(|_| run_once(&week, threads, "tp")).sum())
@@ -61,9 +78,10 @@ fn throughput(c: &mut Criterion) {
     }
     group.finish();
 
-    // The runner's own cost: runs so short that the simulation is negligible.
+    // The fixed cost of a run that simulates almost nothing (set-up of its environment
+    // tables included).
     let instant = study(200, 1e-4);
-    let mut group = c.benchmark_group("runner overhead");
+    let mut group = c.benchmark_group("fixed cost per run");
     group.sample_size(10);
     group.bench_function("200 runs of 1e-4 days, 1 thread", |b| {
         b.iter_custom(|n| (0..n).map(|_| run_once(&instant, 1, "ovh")).sum())

@@ -19,6 +19,7 @@ use sail_env::frames::{self, PrecessionNutationTable, EARTH_ROTATION_RATE_RAD_S}
 use sail_env::{
     atmosphere, ephemeris, gravity, magnetic, EarthGravity, EnvError, Epoch, Geodetic, SpaceWeather,
 };
+use std::sync::Arc;
 
 /// Sun and Moon table spacing in `fast` fidelity, seconds.
 const EPHEMERIS_TABLE_STEP_S: f64 = 600.0;
@@ -47,6 +48,46 @@ struct SlowNode {
     b_gcrf_t: Vector3<f64>,
 }
 
+/// The tables of the `fast` path (precession-nutation and Sun/Moon) for one epoch and
+/// span. They cost a few milliseconds to build, so runs of one study that start at the
+/// same epoch share them ([`crate::run_with_tables`]).
+#[derive(Debug)]
+pub struct EnvironmentTables {
+    epoch: Epoch,
+    span_s: f64,
+    precession: PrecessionNutationTable,
+    ephemeris: Vec<(Vector3<f64>, Vector3<f64>)>,
+}
+
+impl EnvironmentTables {
+    /// Tables from `epoch` over `span_s` seconds (plus a margin for the slow updates).
+    pub fn new(epoch: Epoch, span_s: f64) -> Self {
+        let span_s = span_s + 2.0 * EPHEMERIS_TABLE_STEP_S;
+        let count = (span_s / EPHEMERIS_TABLE_STEP_S).ceil() as usize + 1;
+        let ephemeris = (0..count)
+            .map(|k| {
+                let e = epoch.plus_seconds(k as f64 * EPHEMERIS_TABLE_STEP_S);
+                (
+                    ephemeris::sun_position_gcrf(&e),
+                    ephemeris::moon_position_gcrf(&e),
+                )
+            })
+            .collect();
+        let precession = PrecessionNutationTable::new(epoch, span_s, PRECESSION_TABLE_STEP_S);
+        Self {
+            epoch,
+            span_s,
+            precession,
+            ephemeris,
+        }
+    }
+
+    /// Whether these tables serve a run from `epoch` over `span_s` seconds.
+    pub fn covers(&self, epoch: &Epoch, span_s: f64) -> bool {
+        self.epoch == *epoch && span_s + 2.0 * EPHEMERIS_TABLE_STEP_S <= self.span_s
+    }
+}
+
 /// The environment of one run.
 pub struct EnvironmentModel {
     epoch: Epoch,
@@ -56,15 +97,20 @@ pub struct EnvironmentModel {
     magnetic_field: bool,
     fixed_space_weather: Option<SpaceWeather>,
     slow_update_s: f64,
-    precession: Option<PrecessionNutationTable>,
-    ephemeris: Vec<(Vector3<f64>, Vector3<f64>)>,
+    tables: Option<Arc<EnvironmentTables>>,
     slow: (SlowNode, SlowNode),
     space_weather_day: std::cell::Cell<Option<(f64, SpaceWeather)>>,
 }
 
 impl EnvironmentModel {
-    /// Prepares the environment for a run of `span_s` seconds from the scenario epoch.
-    pub fn new(s: &Scenario, epoch: Epoch, span_s: f64) -> Result<Self, EnvError> {
+    /// Prepares the environment for a run of `span_s` seconds from the scenario epoch,
+    /// with the `fast` path's tables if given and suitable (else built here).
+    pub fn new(
+        s: &Scenario,
+        epoch: Epoch,
+        span_s: f64,
+        tables: Option<Arc<EnvironmentTables>>,
+    ) -> Result<Self, EnvError> {
         let env = &s.environment;
         let fixed_space_weather = match &env.space_weather {
             SpaceWeatherSource::Fixed { f107, f107a, ap } => {
@@ -72,21 +118,14 @@ impl EnvironmentModel {
             }
             SpaceWeatherSource::Historical(_) => None,
         };
-        let fast = env.fidelity == Fidelity::Fast;
-        let margin = 2.0 * EPHEMERIS_TABLE_STEP_S + env.slow_update_s;
-        let ephemeris = if fast {
-            let count = ((span_s + margin) / EPHEMERIS_TABLE_STEP_S).ceil() as usize + 1;
-            (0..count)
-                .map(|k| {
-                    let e = epoch.plus_seconds(k as f64 * EPHEMERIS_TABLE_STEP_S);
-                    (
-                        ephemeris::sun_position_gcrf(&e),
-                        ephemeris::moon_position_gcrf(&e),
-                    )
-                })
-                .collect()
-        } else {
-            Vec::new()
+        // The slow segments reach one update beyond the end of the run.
+        let needed_s = span_s + env.slow_update_s;
+        let tables = match env.fidelity {
+            Fidelity::Exact => None,
+            Fidelity::Fast => Some(match tables {
+                Some(t) if t.covers(&epoch, needed_s) => t,
+                _ => Arc::new(EnvironmentTables::new(epoch, needed_s)),
+            }),
         };
         let empty = SlowNode {
             t_s: 0.0,
@@ -101,10 +140,7 @@ impl EnvironmentModel {
             magnetic_field: env.magnetic_field,
             fixed_space_weather,
             slow_update_s: env.slow_update_s,
-            precession: fast.then(|| {
-                PrecessionNutationTable::new(epoch, span_s + margin, PRECESSION_TABLE_STEP_S)
-            }),
-            ephemeris,
+            tables,
             slow: (empty, empty),
             space_weather_day: std::cell::Cell::new(None),
         })
@@ -117,25 +153,25 @@ impl EnvironmentModel {
 
     /// GCRF → ITRF at `t_s`.
     pub fn gcrf_to_itrf(&self, t_s: f64) -> Matrix3<f64> {
-        match &self.precession {
-            Some(table) => table.gcrf_to_itrf_at(t_s),
+        match &self.tables {
+            Some(tables) => tables.precession.gcrf_to_itrf_at(t_s),
             None => frames::gcrf_to_itrf(&self.epoch_at(t_s)),
         }
     }
 
     /// Geocentric Sun and Moon, GCRF, m.
     pub fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
-        if self.ephemeris.is_empty() {
+        let Some(tables) = &self.tables else {
             let e = self.epoch_at(t_s);
             return (
                 ephemeris::sun_position_gcrf(&e),
                 ephemeris::moon_position_gcrf(&e),
             );
-        }
+        };
         let position = (t_s / EPHEMERIS_TABLE_STEP_S).max(0.0);
-        let k = (position.floor() as usize).min(self.ephemeris.len() - 2);
+        let k = (position.floor() as usize).min(tables.ephemeris.len() - 2);
         let w = position - k as f64;
-        let (a, b) = (&self.ephemeris[k], &self.ephemeris[k + 1]);
+        let (a, b) = (&tables.ephemeris[k], &tables.ephemeris[k + 1]);
         (a.0 + (b.0 - a.0) * w, a.1 + (b.1 - a.1) * w)
     }
 

@@ -37,8 +37,12 @@ pub mod simulation;
 pub mod timeseries;
 pub mod validate;
 
+pub use environment::EnvironmentTables;
 pub use metrics::{MetricsObserver, OffloadWindow, RunMetrics, RunReport};
+pub use sail_env::Epoch;
 pub use scenario::{Scenario, PRESET_NAMES};
-pub use simulation::{run, Event, Observer, RunStatus, RunSummary, StepSample, Torques};
+pub use simulation::{
+    run, run_with_tables, Event, Observer, RunStatus, RunSummary, StepSample, Torques,
+};
 pub use timeseries::TimeSeries;
 pub use validate::{validate, ScenarioError};

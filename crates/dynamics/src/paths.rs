@@ -66,6 +66,61 @@ pub fn leaf_paths(s: &Scenario) -> Vec<String> {
     out
 }
 
+/// A scenario as a TOML document, for reading and writing many fields with one
+/// conversion each way (a study run sets a few fields and reads them back).
+#[derive(Clone, Debug)]
+pub struct Document {
+    root: Value,
+}
+
+impl Document {
+    /// The scenario's document.
+    pub fn new(s: &Scenario) -> Self {
+        Self { root: to_value(s) }
+    }
+
+    /// The value at `path`.
+    pub fn get(&self, path: &str) -> Option<&Value> {
+        let mut node = &self.root;
+        for segment in path.split('.') {
+            node = match node {
+                Value::Table(t) => t.get(segment)?,
+                Value::Array(a) => a.get(segment.parse::<usize>().ok()?)?,
+                _ => return None,
+            };
+        }
+        Some(node)
+    }
+
+    /// The number at `path`.
+    pub fn get_f64(&self, path: &str) -> Option<f64> {
+        match self.get(path)? {
+            Value::Float(f) => Some(*f),
+            Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+
+    /// Writes `value` at `path` (integers become numbers where numbers are expected).
+    /// Returns false for an unknown path.
+    pub fn set(&mut self, path: &str, value: Value) -> bool {
+        match slot(&mut self.root, path) {
+            Some(place) => {
+                *place = coerce(place, value);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The scenario, if every field still has its type (not [`validate`]d).
+    pub fn into_scenario(self) -> Result<Scenario, String> {
+        self.root
+            .try_into()
+            .map_err(|e: toml::de::Error| e.message().to_string())
+    }
+}
+
 fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     let mut node = root;
     for segment in path.split('.') {

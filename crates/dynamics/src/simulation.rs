@@ -3,7 +3,7 @@
 
 use crate::attitude::{self, AttitudeQuaternion};
 use crate::control::{self, Mode, PdController, RcdLatch, ReactionWheels};
-use crate::environment::EnvironmentModel;
+use crate::environment::{EnvironmentModel, EnvironmentTables};
 use crate::forces;
 use crate::integrator::{self, State};
 use crate::orbit;
@@ -12,6 +12,7 @@ use crate::validate::{validate, ScenarioError};
 use nalgebra::{Matrix3, Quaternion, Vector3};
 use sail_env::gravity::GM_EARTH_M3_S2;
 use sail_env::{EnvError, Epoch, ShadowFraction};
+use std::sync::Arc;
 
 /// One astronomical unit, m (for the optional Sun-distance scaling of the SRP).
 const ASTRONOMICAL_UNIT_M: f64 = 1.495_978_707e11;
@@ -165,8 +166,12 @@ struct Plant<'a> {
     cop_srp: Vector3<f64>,
     cop_drag: Vector3<f64>,
     base_sail_area_m2: f64,
-    rcd_centres: Vec<Vector3<f64>>,
     rcd_axes: Vec<usize>,
+    /// A_j d_j of each device, m³, and their sum.
+    rcd_area_moments: Vec<Vector3<f64>>,
+    rcd_area_moment: Vector3<f64>,
+    /// Σ A_j, m².
+    rcd_area_m2: f64,
 }
 
 /// The state vector: r (3), v (3), q (4, scalar first), ω (3).
@@ -206,14 +211,6 @@ impl Plant<'_> {
             p * (ASTRONOMICAL_UNIT_M / sun_distance_m).powi(2)
         } else {
             p
-        }
-    }
-
-    fn optics_of(&self, on: bool) -> &Optics {
-        if on {
-            &self.s.rcd.on_optics
-        } else {
-            &self.s.rcd.off_optics
         }
     }
 
@@ -259,24 +256,40 @@ impl Plant<'_> {
             self.s.sail.area_m2,
         );
 
-        // RCDs (Eq. 32, convention 11).
+        // RCDs (Eq. 32, convention 11). Forces are linear in the area, so with f the force
+        // per m² the sum over devices is (Σ A_j d_j) × f_OFF + Σ_ON A_j d_j × (f_ON − f_OFF).
         let rcd = &self.s.rcd;
         let mut rcd_torque = Vector3::zeros();
         let mut rcd_orbit_force = Vector3::zeros();
         if rcd.enabled {
-            let rcd_shadow = if rcd.part_of_sail { shadow } else { 1.0 };
-            for (j, device) in rcd.devices.iter().enumerate() {
-                let optics = self.optics_of(held.rcd_on[j]);
-                let pa = pressure * device.area_m2 * rcd_shadow;
-                rcd_torque += self.rcd_centres[j].cross(&forces::rcd_force(
+            let pressure_per_m2 = pressure * if rcd.part_of_sail { shadow } else { 1.0 };
+            let force_per_m2 = |optics: &Optics| {
+                forces::rcd_force(
                     &sun_dir_body,
                     optics,
-                    pa,
+                    pressure_per_m2,
                     rcd.full_force_vector,
-                ));
-                if rcd.part_of_sail {
-                    rcd_orbit_force += forces::srp_force(&sun_dir_body, optics, pa);
+                )
+            };
+            let (f_on, f_off) = (force_per_m2(&rcd.on_optics), force_per_m2(&rcd.off_optics));
+            rcd_torque = self.rcd_area_moment.cross(&f_off);
+            for (j, moment) in self.rcd_area_moments.iter().enumerate() {
+                if held.rcd_on[j] {
+                    rcd_torque += moment.cross(&(f_on - f_off));
                 }
+            }
+            if rcd.part_of_sail {
+                let full_per_m2 =
+                    |optics: &Optics| forces::srp_force(&sun_dir_body, optics, pressure_per_m2);
+                let (g_on, g_off) = (full_per_m2(&rcd.on_optics), full_per_m2(&rcd.off_optics));
+                let on_area: f64 = rcd
+                    .devices
+                    .iter()
+                    .zip(&held.rcd_on)
+                    .filter(|(_, on)| **on)
+                    .map(|(d, _)| d.area_m2)
+                    .sum();
+                rcd_orbit_force = g_off * self.rcd_area_m2 + (g_on - g_off) * on_area;
             }
         }
 
@@ -323,6 +336,16 @@ impl Plant<'_> {
 /// control step. An invalid scenario is an error; a saturated or tumbling spacecraft is a
 /// result.
 pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, ScenarioError> {
+    run_with_tables(s, None, observer)
+}
+
+/// [`run`], with the `fast` path's environment tables supplied: runs of a study that
+/// share an epoch share them (tables that do not cover the run are not used).
+pub fn run_with_tables(
+    s: &Scenario,
+    tables: Option<Arc<EnvironmentTables>>,
+    observer: &mut impl Observer,
+) -> Result<RunSummary, ScenarioError> {
     validate(s)?;
     let epoch = Epoch::from_utc_str(&s.epoch_utc).expect("validated");
     let period_s = s.control_period_s();
@@ -332,7 +355,7 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
         path: "environment".into(),
         message: e.to_string(),
     };
-    let mut env = EnvironmentModel::new(s, epoch, span_s).map_err(env_error)?;
+    let mut env = EnvironmentModel::new(s, epoch, span_s, tables).map_err(env_error)?;
 
     let inertia = Matrix3::from_fn(|r, c| s.spacecraft.inertia_kg_m2[r][c]);
     let rcd_centres: Vec<Vector3<f64>> = s
@@ -342,6 +365,13 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
         .map(|d| Vector3::from(d.centre_m))
         .collect();
     let rcd_area: f64 = s.rcd.devices.iter().map(|d| d.area_m2).sum();
+    let rcd_area_moments: Vec<Vector3<f64>> = s
+        .rcd
+        .devices
+        .iter()
+        .zip(&rcd_centres)
+        .map(|(d, c)| c * d.area_m2)
+        .collect();
     let plant = Plant {
         s,
         inertia,
@@ -355,7 +385,9 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
             s.sail.area_m2
         },
         rcd_axes: rcd_centres.iter().map(control::device_axis).collect(),
-        rcd_centres,
+        rcd_area_moment: rcd_area_moments.iter().sum(),
+        rcd_area_moments,
+        rcd_area_m2: rcd_area,
     };
 
     // Convention 5: Earth pointing, co-rotating with LVLH, wheels at rest.
@@ -452,28 +484,16 @@ pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, Sce
             latch.update(&s.rcd, &wheels.speed_rad_s);
             let (_, cos_phi) = forces::lit_normal(&sun_dir_body);
             if mode == Mode::Sun && cos_phi.acos() < s.rcd.sun_angle_gate_rad {
+                // Each device's ON-minus-OFF torque at this geometry.
                 let pressure = plant.solar_pressure_pa((sun - r).norm());
-                let delta: Vec<Vector3<f64>> = s
-                    .rcd
-                    .devices
+                let per_m2 = |optics| {
+                    forces::rcd_force(&sun_dir_body, optics, pressure, s.rcd.full_force_vector)
+                };
+                let switch = per_m2(&s.rcd.on_optics) - per_m2(&s.rcd.off_optics);
+                let delta: Vec<Vector3<f64>> = plant
+                    .rcd_area_moments
                     .iter()
-                    .zip(&plant.rcd_centres)
-                    .map(|(d, centre)| {
-                        let pa = pressure * d.area_m2;
-                        let on = forces::rcd_force(
-                            &sun_dir_body,
-                            &s.rcd.on_optics,
-                            pa,
-                            s.rcd.full_force_vector,
-                        );
-                        let off = forces::rcd_force(
-                            &sun_dir_body,
-                            &s.rcd.off_optics,
-                            pa,
-                            s.rcd.full_force_vector,
-                        );
-                        centre.cross(&(on - off))
-                    })
+                    .map(|m| m.cross(&switch))
                     .collect();
                 control::rcd_states(&latch, &plant.rcd_axes, &delta, &mut held.rcd_on);
             }

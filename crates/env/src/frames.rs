@@ -130,6 +130,9 @@ pub fn wrap_pi(angle_rad: f64) -> f64 {
     }
 }
 
+/// The rate of the Earth Rotation Angle, rad per UT1 day (IERS Conventions 2010, Eq. 5.15).
+const ERA_RATE_RAD_PER_DAY: f64 = TAU * 1.002_737_811_911_354_5;
+
 /// The Earth Rotation Angle (IERS Conventions 2010, Eq. 5.15), radians in [0, 2π),
 /// from a UT1 Modified Julian Date.
 pub fn earth_rotation_angle_rad(mjd_ut1: f64) -> f64 {
@@ -176,7 +179,7 @@ pub fn gcrf_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
 #[derive(Clone, Debug)]
 pub struct PrecessionNutationTable {
     start: Epoch,
-    start_mjd_ut1: f64,
+    start_era_rad: f64,
     leap_free: bool,
     step_s: f64,
     nodes: Vec<Matrix3<f64>>,
@@ -193,7 +196,7 @@ impl PrecessionNutationTable {
         let utc_span_s = (end.mjd_utc() - start.mjd_utc()) * crate::time::SECONDS_PER_DAY;
         Self {
             start,
-            start_mjd_ut1: start.mjd_ut1(),
+            start_era_rad: earth_rotation_angle_rad(start.mjd_ut1()),
             leap_free: (utc_span_s - end.seconds_since(&start)).abs() < 1e-3,
             step_s,
             nodes,
@@ -213,12 +216,16 @@ impl PrecessionNutationTable {
 
     /// The GCRF → ITRF rotation at `seconds` after the table start.
     pub fn gcrf_to_itrf_at(&self, seconds: f64) -> Matrix3<f64> {
-        let mjd_ut1 = if self.leap_free {
-            self.start_mjd_ut1 + seconds / crate::time::SECONDS_PER_DAY
+        // ERA is linear in UT1 (Eq. 5.15), so without a leap second it advances from its
+        // start value at the rate of Eq. 5.15 and no calendar arithmetic is needed.
+        let era = if self.leap_free {
+            self.start_era_rad + ERA_RATE_RAD_PER_DAY * (seconds / crate::time::SECONDS_PER_DAY)
         } else {
-            self.start.plus_seconds(seconds).mjd_ut1()
+            earth_rotation_angle_rad(self.start.plus_seconds(seconds).mjd_ut1())
         };
-        r3_era(mjd_ut1) * self.cirs_to_gcrf_at(seconds).transpose()
+        let (sin_era, cos_era) = era.sin_cos();
+        let r3 = Matrix3::new(cos_era, sin_era, 0.0, -sin_era, cos_era, 0.0, 0.0, 0.0, 1.0);
+        r3 * self.cirs_to_gcrf_at(seconds).transpose()
     }
 }
 

@@ -30,6 +30,11 @@ pub fn visible_fraction(
         // Inside the body: no light at all.
         return 0.0;
     }
+    // The body more than 90° from the Sun cannot reach the solar disk, unless the
+    // satellite is so close to it that its disk spans nearly a hemisphere.
+    if to_sun.dot(&to_body) <= 0.0 && body_distance > 1.01 * body_radius_m {
+        return 1.0;
+    }
     let a = (SUN_RADIUS_M / sun_distance).min(1.0).asin();
     let b = (body_radius_m / body_distance).asin();
     let c = (to_sun.dot(&to_body) / (sun_distance * body_distance))

@@ -4,11 +4,14 @@
 use crate::output::{self, RunRow};
 use crate::sampling::run_seed;
 use crate::study::{KeepSpec, Study};
-use sail_dynamics::{run, MetricsObserver, RunReport, Scenario, TimeSeries};
+use sail_dynamics::{
+    run_with_tables, EnvironmentTables, MetricsObserver, RunReport, Scenario, TimeSeries,
+};
 use sail_table::ColumnData;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Why a study could not be run (a failed *run* is a result, not this).
@@ -95,9 +98,11 @@ pub struct Manifest {
     pub complete: bool,
 }
 
-/// Runs per part file, fixed by the run count alone (so that resume and shards agree).
+/// Runs per part file, fixed by the run count alone (so that resume and shards agree):
+/// about eight parts a study, 4 to 250 runs each. Writing a part costs about as much as
+/// a day of simulation, so parts are few; a kill loses at most the parts in progress.
 pub fn chunk_runs(runs: usize) -> usize {
-    runs.div_ceil(50).clamp(4, 100)
+    runs.div_ceil(8).clamp(4, 250)
 }
 
 fn chunk_count(runs: usize) -> usize {
@@ -125,8 +130,10 @@ pub fn run_one(study: &Study, index: usize, series: Option<&mut TimeSeries>) -> 
         Ok(x) => x,
         Err((message, parameters)) => return finish("rejected", Some(message), parameters, None),
     };
-    let outcome =
-        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| simulate(&scenario, series)));
+    let tables = study.environment_tables();
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        simulate(&scenario, tables, series)
+    }));
     match outcome {
         Ok(Ok(report)) => {
             let status = report.status.to_string();
@@ -145,17 +152,21 @@ pub fn run_one(study: &Study, index: usize, series: Option<&mut TimeSeries>) -> 
     }
 }
 
-fn simulate(s: &Scenario, series: Option<&mut TimeSeries>) -> Result<RunReport, String> {
+fn simulate(
+    s: &Scenario,
+    tables: Arc<EnvironmentTables>,
+    series: Option<&mut TimeSeries>,
+) -> Result<RunReport, String> {
     let mut metrics = MetricsObserver::new(s);
     let summary = match series {
         Some(series) => {
             let mut both = (metrics, std::mem::take(series));
-            let summary = run(s, &mut both).map_err(|e| e.to_string())?;
+            let summary = run_with_tables(s, Some(tables), &mut both).map_err(|e| e.to_string())?;
             metrics = both.0;
             *series = both.1;
             summary
         }
-        None => run(s, &mut metrics).map_err(|e| e.to_string())?,
+        None => run_with_tables(s, Some(tables), &mut metrics).map_err(|e| e.to_string())?,
     };
     Ok(RunReport::new(s, &summary, &metrics.finish()))
 }

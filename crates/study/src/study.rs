@@ -4,7 +4,7 @@
 use crate::distributions::{Distribution, Sampled};
 use crate::expr::Expr;
 use crate::sampling::{Design, Sampler};
-use sail_dynamics::paths::{self, PathError};
+use sail_dynamics::paths::{self, Document, PathError};
 use sail_dynamics::Scenario;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -116,6 +116,7 @@ pub struct Study {
     pub design: Design,
     factors: Vec<Factor>,
     derived: Vec<(String, Expr)>,
+    tables: std::sync::OnceLock<std::sync::Arc<sail_dynamics::EnvironmentTables>>,
 }
 
 /// The metrics `keep_timeseries` may pick by.
@@ -387,7 +388,20 @@ impl Study {
             design,
             factors,
             derived,
+            tables: Default::default(),
         })
+    }
+
+    /// The `fast` path's environment tables for the base epoch, built once and shared by
+    /// every run (a run they do not cover builds its own).
+    pub fn environment_tables(&self) -> std::sync::Arc<sail_dynamics::EnvironmentTables> {
+        self.tables
+            .get_or_init(|| {
+                let epoch = sail_env_epoch(&self.base.epoch_utc);
+                let span_s = (self.base.duration_days + 1.0) * 86_400.0;
+                std::sync::Arc::new(sail_dynamics::EnvironmentTables::new(epoch, span_s))
+            })
+            .clone()
     }
 
     /// Number of runs.
@@ -414,48 +428,58 @@ impl Study {
     /// [`Study::parameter_columns`] order). An `Err` is a run that rejects its values.
     pub fn scenario_for(&self, index: usize) -> Result<(Scenario, Vec<f64>), (String, Vec<f64>)> {
         let point = self.design.point(index);
-        let mut s = self.base.clone();
-        let mut applied = Ok(());
+        let mut doc = Document::new(&self.base);
         for f in &self.factors {
             let u = &point[f.offset..f.offset + f.dims];
             if f.dims > 0 && u.iter().any(Option::is_none) {
                 continue; // one-at-a-time: this factor stays at the base value
             }
             let u: Vec<f64> = u.iter().map(|x| x.unwrap_or(0.5)).collect();
-            let current = current_value(&s, &f.parameter.path);
-            let value = match f.parameter.distribution.sample(&u, current) {
+            let value = match f
+                .parameter
+                .distribution
+                .sample(&u, current_value(&doc, &f.parameter.path))
+            {
                 Sampled::Scalar(v) => Value::Float(v),
                 Sampled::Vector(v) => Value::Array(v.iter().map(|x| Value::Float(*x)).collect()),
             };
             for target in std::iter::once(&f.parameter.path).chain(&f.parameter.also) {
-                if let Err(e) = paths::set_unchecked(&mut s, target, value.clone()) {
-                    applied = applied.and(Err(path_message(&e)));
-                }
+                doc.set(target, value.clone());
             }
         }
+        let mut failure = None;
         for (path, expr) in &self.derived {
-            let lookup = |p: &str| paths::get_f64(&s, p).map_err(|e| path_message(&e));
+            let lookup = |p: &str| doc.get_f64(p).ok_or_else(|| format!("{p} is not a number"));
             match expr.eval(&lookup) {
                 Ok(v) => {
-                    if let Err(e) = paths::set_unchecked(&mut s, path, Value::Float(v)) {
-                        applied = applied.and(Err(path_message(&e)));
-                    }
+                    doc.set(path, Value::Float(v));
                 }
-                Err(m) => applied = applied.and(Err(format!("derived {path}: {m}"))),
+                Err(m) => failure = failure.or(Some(format!("derived {path}: {m}"))),
             }
         }
-        let read_back = self.read_back(&s);
-        match applied.and_then(|()| sail_dynamics::validate(&s).map_err(|e| e.to_string())) {
-            Ok(()) => Ok((s, read_back)),
+        let scenario = match doc.into_scenario() {
+            Ok(s) => s,
+            Err(m) => {
+                return Err((
+                    format!("the sampled values do not fit the scenario: {m}"),
+                    vec![f64::NAN; self.parameter_columns().len()],
+                ))
+            }
+        };
+        // Read back from the typed scenario, so a value that did not land shows.
+        let applied = Document::new(&scenario);
+        let read_back = self
+            .parameter_columns()
+            .iter()
+            .map(|c| applied.get_f64(c).unwrap_or(f64::NAN))
+            .collect();
+        match failure.map_or_else(
+            || sail_dynamics::validate(&scenario).map_err(|e| e.to_string()),
+            Err,
+        ) {
+            Ok(()) => Ok((scenario, read_back)),
             Err(m) => Err((m, read_back)),
         }
-    }
-
-    fn read_back(&self, s: &Scenario) -> Vec<f64> {
-        self.parameter_columns()
-            .iter()
-            .map(|column| paths::get_f64(s, column).unwrap_or(f64::NAN))
-            .collect()
     }
 
     /// The resolved study as TOML: what an output folder's `study.toml` holds and what
@@ -465,13 +489,17 @@ impl Study {
     }
 }
 
+fn sail_env_epoch(utc: &str) -> sail_dynamics::Epoch {
+    sail_dynamics::Epoch::from_utc_str(utc).expect("the base scenario is validated")
+}
+
 fn is_number(v: &Value) -> bool {
     matches!(v, Value::Float(_) | Value::Integer(_))
 }
 
-fn current_value(s: &Scenario, path: &str) -> Sampled {
-    match paths::get(s, path) {
-        Ok(Value::Array(a)) if a.len() == 3 => {
+fn current_value(doc: &Document, path: &str) -> Sampled {
+    match doc.get(path) {
+        Some(Value::Array(a)) if a.len() == 3 => {
             let c = |i: usize| {
                 a[i].as_float()
                     .or_else(|| a[i].as_integer().map(|x| x as f64))
@@ -479,7 +507,7 @@ fn current_value(s: &Scenario, path: &str) -> Sampled {
             };
             Sampled::Vector([c(0), c(1), c(2)])
         }
-        _ => Sampled::Scalar(paths::get_f64(s, path).unwrap_or(0.0)),
+        _ => Sampled::Scalar(doc.get_f64(path).unwrap_or(0.0)),
     }
 }
 

@@ -179,8 +179,9 @@ pub fn write_parquet(path: &Path, table: &Table) -> Result<(), TableError> {
     let written = ParquetWriter::new(&file)
         .finish(&mut frame)
         .map_err(polars_error);
-    let synced = file.sync_all().map_err(io_error);
-    if let Err(e) = written.and(synced) {
+    // No fsync: the rename is what keeps a killed writer from leaving half a file, and a
+    // sync per part would cost more than the part (about a millisecond each).
+    if let Err(e) = written {
         let _ = std::fs::remove_file(&temporary);
         return Err(e);
     }
