@@ -101,25 +101,13 @@ fn write_timeseries(path: &str, series: &TimeSeries) -> Result<()> {
     if path.ends_with(".parquet") {
         return Ok(sail_table::write_parquet(
             Path::new(path),
-            &series_table(series),
+            &sail_study::output::timeseries_table(series),
         )?);
     }
     let temporary = format!("{path}.partial");
     write_csv(&temporary, series).with_context(|| format!("cannot write {path}"))?;
     std::fs::rename(&temporary, path).with_context(|| format!("cannot write {path}"))?;
     Ok(())
-}
-
-/// The series as a Parquet table (every column a number).
-fn series_table(series: &TimeSeries) -> sail_table::Table {
-    let mut table = sail_table::Table::default();
-    for (name, values) in series.names.iter().zip(&series.columns) {
-        table.push(
-            name,
-            sail_table::ColumnData::F64(values.iter().copied().map(Some).collect()),
-        );
-    }
-    table
 }
 
 fn write_csv(path: &str, series: &TimeSeries) -> Result<()> {

@@ -194,6 +194,18 @@ pub fn offloads_table(rows: &[RunRow]) -> Table {
     t
 }
 
+/// A run's time series as a table (every column a number).
+pub fn timeseries_table(series: &sail_dynamics::TimeSeries) -> Table {
+    let mut table = Table::default();
+    for (name, values) in series.names.iter().zip(&series.columns) {
+        table.push(
+            name,
+            ColumnData::F64(values.iter().copied().map(Some).collect()),
+        );
+    }
+    table
+}
+
 /// `runs/part-CHUNK.parquet`.
 pub fn runs_part(dir: &Path, chunk: usize) -> PathBuf {
     dir.join("runs").join(format!("part-{chunk:06}.parquet"))

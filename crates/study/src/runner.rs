@@ -363,15 +363,11 @@ pub fn keep_timeseries(study: &Study, dir: &Path) -> Result<Vec<usize>, RunnerEr
     for &i in &picked {
         let mut series = TimeSeries::default();
         run_one(study, i, Some(&mut series));
-        let mut t = sail_table::Table::default();
-        for (name, values) in series.names.iter().zip(&series.columns) {
-            t.push(
-                name,
-                ColumnData::F64(values.iter().copied().map(Some).collect()),
-            );
-        }
-        sail_table::write_parquet(&output::timeseries_file(dir, i), &t)
-            .map_err(|e| RunnerError::Table(e.to_string()))?;
+        sail_table::write_parquet(
+            &output::timeseries_file(dir, i),
+            &output::timeseries_table(&series),
+        )
+        .map_err(|e| RunnerError::Table(e.to_string()))?;
     }
     Ok(picked)
 }
