@@ -188,7 +188,14 @@ fn timeseries_has_one_row_per_control_step_with_the_named_columns() {
     assert_eq!(lines.count(), 1441);
     // The same as Parquet.
     let parquet = dir.join("b.parquet");
-    let out = sail(&["run", "paper-model-b", "--days", "0.5", "--timeseries", parquet.to_str().unwrap()]);
+    let out = sail(&[
+        "run",
+        "paper-model-b",
+        "--days",
+        "0.5",
+        "--timeseries",
+        parquet.to_str().unwrap(),
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let table = sail_table::read_parquet(&parquet).unwrap();
     assert_eq!(table.rows(), 1441);

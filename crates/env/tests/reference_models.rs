@@ -313,3 +313,29 @@ fn the_field_on_the_date_is_within_a_day_of_secular_variation() {
         (exact - on_date).amax()
     );
 }
+
+#[test]
+fn third_body_acceleration_is_the_tidal_field_worked_by_hand() {
+    // A body of GM μ at distance D along x; a satellite at r along x (r ≪ D): the exact
+    // difference μ/(D−r)² − μ/D² against the tidal expansion 2μr/D³ (1 + 3r/(2D)).
+    let (mu, d, r) = (sail_env::gravity::GM_SUN_M3_S2, 1.496e11, 7.078e6);
+    let body = Vector3::new(d, 0.0, 0.0);
+    let a = sail_env::gravity::third_body_acceleration(&Vector3::new(r, 0.0, 0.0), &body, mu);
+    let exact = mu / (d - r).powi(2) - mu / (d * d);
+    let tidal = 2.0 * mu * r / d.powi(3) * (1.0 + 1.5 * r / d);
+    assert!(
+        (a.x - exact).abs() < 1e-6 * exact && (a.x - tidal).abs() < 1e-6 * tidal,
+        "{a}"
+    );
+    assert!(a.y.abs() < 1e-20 && a.z.abs() < 1e-20);
+    // Across the line: −μ r / D³ (compression), and nothing at the geocentre.
+    let side = sail_env::gravity::third_body_acceleration(&Vector3::new(0.0, r, 0.0), &body, mu);
+    assert!(
+        (side.y + mu * r / d.powi(3)).abs() < 1e-6 * mu * r / d.powi(3),
+        "{side}"
+    );
+    assert_eq!(
+        sail_env::gravity::third_body_acceleration(&Vector3::zeros(), &body, mu),
+        Vector3::zeros()
+    );
+}
