@@ -219,8 +219,9 @@ impl EnvironmentModel {
         (pole * EARTH_ROTATION_RATE_RAD_S).cross(r_gcrf_m)
     }
 
-    /// Density and GCRF magnetic field computed directly at one time and place.
-    fn density_and_field_exact(
+    /// Density and GCRF magnetic field computed at one time and place (the magnetic field
+    /// at the time of day in `exact` fidelity, at the date in `fast`).
+    fn density_and_field_at(
         &self,
         t_s: f64,
         r_gcrf_m: &Vector3<f64>,
@@ -273,7 +274,7 @@ impl EnvironmentModel {
         }
         let start = if t_s == 0.0 {
             let m = self.gcrf_to_itrf(0.0);
-            let (density_kg_m3, b_gcrf_t) = self.density_and_field_exact(0.0, r_gcrf_m, &m)?;
+            let (density_kg_m3, b_gcrf_t) = self.density_and_field_at(0.0, r_gcrf_m, &m)?;
             SlowNode {
                 t_s,
                 density_kg_m3,
@@ -290,7 +291,7 @@ impl EnvironmentModel {
             gravity::GM_EARTH_M3_S2,
         );
         let m_end = self.gcrf_to_itrf(t_end);
-        let (density_kg_m3, b_gcrf_t) = self.density_and_field_exact(t_end, &r_end, &m_end)?;
+        let (density_kg_m3, b_gcrf_t) = self.density_and_field_at(t_end, &r_end, &m_end)?;
         self.slow = (
             start,
             SlowNode {
@@ -313,7 +314,7 @@ impl EnvironmentModel {
         let gcrf_to_itrf = self.gcrf_to_itrf(t_s);
         let (sun_gcrf_m, moon_gcrf_m) = self.sun_moon(t_s);
         let (density_kg_m3, b_gcrf_t) = match self.fidelity {
-            Fidelity::Exact => self.density_and_field_exact(t_s, r_gcrf_m, &gcrf_to_itrf)?,
+            Fidelity::Exact => self.density_and_field_at(t_s, r_gcrf_m, &gcrf_to_itrf)?,
             Fidelity::Fast => {
                 let (a, b) = (&self.slow.0, &self.slow.1);
                 let w = ((t_s - a.t_s) / (b.t_s - a.t_s)).clamp(0.0, 1.0);

@@ -135,8 +135,8 @@ fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
 
 /// The value at `path`.
 pub fn get(s: &Scenario, path: &str) -> Result<Value, PathError> {
-    let mut root = to_value(s);
-    slot(&mut root, path)
+    Document::new(s)
+        .get(path)
         .cloned()
         .ok_or_else(|| unknown(s, path))
 }

@@ -156,12 +156,13 @@ pub fn cirs_to_gcrf(epoch: &Epoch) -> Matrix3<f64> {
 
 /// `R3(ERA)`: the rotation from CIRS to TIRS (= ITRF without polar motion).
 pub fn cirs_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
-    r3_era(epoch.mjd_ut1())
+    r3(earth_rotation_angle_rad(epoch.mjd_ut1()))
 }
 
-fn r3_era(mjd_ut1: f64) -> Matrix3<f64> {
-    let (sin_era, cos_era) = earth_rotation_angle_rad(mjd_ut1).sin_cos();
-    Matrix3::new(cos_era, sin_era, 0.0, -sin_era, cos_era, 0.0, 0.0, 0.0, 1.0)
+/// The frame rotation R3(θ) about z.
+fn r3(angle_rad: f64) -> Matrix3<f64> {
+    let (sin_a, cos_a) = angle_rad.sin_cos();
+    Matrix3::new(cos_a, sin_a, 0.0, -sin_a, cos_a, 0.0, 0.0, 0.0, 1.0)
 }
 
 /// The rotation from GCRF to ITRF, IAU 2006/2000A without EOP: `r_itrf = M · r_gcrf`.
@@ -223,9 +224,7 @@ impl PrecessionNutationTable {
         } else {
             earth_rotation_angle_rad(self.start.plus_seconds(seconds).mjd_ut1())
         };
-        let (sin_era, cos_era) = era.sin_cos();
-        let r3 = Matrix3::new(cos_era, sin_era, 0.0, -sin_era, cos_era, 0.0, 0.0, 0.0, 1.0);
-        r3 * self.cirs_to_gcrf_at(seconds).transpose()
+        r3(era) * self.cirs_to_gcrf_at(seconds).transpose()
     }
 }
 

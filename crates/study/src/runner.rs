@@ -301,10 +301,15 @@ fn write_manifest(
         started_utc.to_string(),
         ended_utc,
     )?;
-    let text = serde_json::to_string_pretty(&manifest).expect("a manifest serialises");
-    output::write_atomic(&dir.join("manifest.json"), &text)
-        .map_err(|e| folder_error(dir, e.to_string()))?;
+    store_manifest(dir, &manifest)?;
     Ok(manifest)
+}
+
+/// Writes `manifest.json` into `dir`, atomically.
+fn store_manifest(dir: &Path, manifest: &Manifest) -> Result<(), RunnerError> {
+    let text = serde_json::to_string_pretty(manifest).expect("a manifest serialises");
+    output::write_atomic(&dir.join("manifest.json"), &text)
+        .map_err(|e| folder_error(dir, e.to_string()))
 }
 
 fn summarise(
@@ -495,11 +500,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<Manifest, RunnerError> {
         started,
         Some(output::now_utc()),
     )?;
-    output::write_atomic(
-        &out.join("manifest.json"),
-        &serde_json::to_string_pretty(&manifest).expect("serialises"),
-    )
-    .map_err(|e| folder_error(out, e.to_string()))?;
+    store_manifest(out, &manifest)?;
     if manifest.complete {
         keep_timeseries(&study, out)?;
     }
