@@ -3,12 +3,13 @@
 //!
 //! The rotation follows IERS Conventions 2010, Eq. 5.1, `[GCRS] = Q(t) R(t) W(t) [ITRS]`,
 //! with the polar-motion matrix `W = I` and UT1 = UTC (no EOP, docs/model.md, convention 15):
-//! `Q` is the IAU 2006/2000A precession-nutation matrix in the CIO-based form (satkit's
-//! series, without the dX/dY corrections) and `R = R3(−ERA)`.
+//! `Q` is the IAU 2006/2000A precession-nutation matrix in the CIO-based form (the series
+//! of [`crate::cip`], without the dX/dY corrections) and `R = R3(−ERA)`.
 
 use crate::time::Epoch;
 use crate::EnvError;
 use nalgebra::{Matrix3, Vector3};
+use satkit::Quaternion;
 use std::f64::consts::{PI, TAU};
 
 /// WGS-84 semi-major axis, metres.
@@ -149,7 +150,12 @@ pub fn earth_rotation_angle_rad(mjd_ut1: f64) -> f64 {
 /// rotation (the full nutation series, ~90 µs); it changes by less than 1e-9 rad a
 /// minute, so callers that need it often tabulate it (see [`PrecessionNutationTable`]).
 pub fn cirs_to_gcrf(epoch: &Epoch) -> Matrix3<f64> {
-    let q = satkit::frametransform::qcirs2gcrs_dxdy(epoch.instant(), None);
+    let (x, y, s) = crate::cip::x_y_s(epoch.julian_centuries_tt());
+    // IERS Conventions 2010, Eqs. 5.6–5.7 and 5.10: Q = R3(−E) R2(−d) R3(E) R3(s), with
+    // E and d the CIP's spherical angles (satkit's quaternion form, as its qcirs2gcrs).
+    let e = f64::atan2(y, x);
+    let d = f64::asin(f64::sqrt(x.mul_add(x, y * y)));
+    let q = Quaternion::rotz(e) * Quaternion::roty(d) * Quaternion::rotz(-(e + s));
     let m = q.to_rotation_matrix();
     Matrix3::from_fn(|row, col| m[(row, col)])
 }

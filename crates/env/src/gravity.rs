@@ -3,7 +3,8 @@
 
 use crate::EnvError;
 use nalgebra::Vector3;
-use satkit::earthgravity::Gravity;
+use satkit::earthgravity::{Gravity, TideSystem};
+use satkit::mathtypes::{DMatrix, Matrix};
 use std::sync::OnceLock;
 
 /// EGM2008 gravitational parameter, m³/s² (the model's own).
@@ -106,16 +107,121 @@ pub fn point_mass_j2_acceleration_gcrf(
     -mu_r3 * (r_gcrf_m * (1.0 + k * (1.0 - z2)) + pole_gcrf * (2.0 * k * z))
 }
 
-/// The EGM2008 coefficients compiled into satkit (to degree 70), parsed once.
+/// The EGM2008 coefficients compiled into satkit (to degree 70), decoded once from
+/// `data/egm2008-satkit.bin`: satkit's own parse of its embedded `EGM2008.gfc`, stored by
+/// `tests/embedded_tables.rs` (which checks it against that parse, bit for bit) so that a
+/// process does not inflate and parse the text at start-up.
 ///
-/// Read from the embedded copy on purpose: satkit's own loader prefers a file in a data
-/// directory if one happens to exist, which would make results depend on the machine.
+/// Never satkit's loader: it prefers a file in a data directory if one happens to exist,
+/// which would make results depend on the machine.
 fn egm2008() -> &'static Gravity {
     static TABLE: OnceLock<Gravity> = OnceLock::new();
     TABLE.get_or_init(|| {
-        let bytes = satkit::utils::embedded::get("EGM2008.gfc").expect("satkit embeds EGM2008.gfc");
-        Gravity::from_bytes(&bytes).expect("the embedded EGM2008.gfc parses")
+        let stored = StoredGravity::from_bytes(include_bytes!("../data/egm2008-satkit.bin"))
+            .expect("the embedded EGM2008 table has its layout");
+        stored.into_gravity("EGM2008", TideSystem::TideFree)
     })
+}
+
+/// The numbers of a satkit [`Gravity`] model, in the layout of the data file: little-endian
+/// u32 rows, columns and maximum degree (of the source file), f64 GM (m³/s²) and reference
+/// radius (m), then the coefficient matrix row by row as f64 (satkit's layout: C_nm at
+/// (n, m), S_nm at (m − 1, n), unnormalised).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StoredGravity {
+    /// Rows and columns of the coefficient matrix.
+    pub shape: (usize, usize),
+    /// The source file's `max_degree` header.
+    pub max_degree: usize,
+    /// GM, m³/s².
+    pub gravity_constant_m3_s2: f64,
+    /// Reference radius, m.
+    pub radius_m: f64,
+    /// The coefficients, row-major.
+    pub coefficients: Vec<f64>,
+}
+
+impl StoredGravity {
+    /// The numbers of a parsed model.
+    pub fn of(model: &Gravity) -> Self {
+        let shape = (model.coeffs.nrows(), model.coeffs.ncols());
+        Self {
+            shape,
+            max_degree: model.max_degree,
+            gravity_constant_m3_s2: model.gravity_constant,
+            radius_m: model.radius,
+            coefficients: (0..shape.0)
+                .flat_map(|r| (0..shape.1).map(move |c| model.coeffs[(r, c)]))
+                .collect(),
+        }
+    }
+
+    /// The data file's bytes.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        for n in [self.shape.0, self.shape.1, self.max_degree] {
+            bytes.extend_from_slice(&(n as u32).to_le_bytes());
+        }
+        for x in [self.gravity_constant_m3_s2, self.radius_m]
+            .iter()
+            .chain(&self.coefficients)
+        {
+            bytes.extend_from_slice(&x.to_le_bytes());
+        }
+        bytes
+    }
+
+    /// Reads [`StoredGravity::to_bytes`]; `None` if the bytes do not hold that layout.
+    pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
+        let u32_at = |i: usize| {
+            Some(u32::from_le_bytes(bytes.get(4 * i..4 * i + 4)?.try_into().ok()?) as usize)
+        };
+        let (rows, columns, max_degree) = (u32_at(0)?, u32_at(1)?, u32_at(2)?);
+        let numbers: Vec<f64> = bytes
+            .get(12..)?
+            .chunks_exact(8)
+            .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+            .collect();
+        if numbers.len() != 2 + rows * columns || bytes.len() != 12 + 8 * numbers.len() {
+            return None;
+        }
+        Some(Self {
+            shape: (rows, columns),
+            max_degree,
+            gravity_constant_m3_s2: numbers[0],
+            radius_m: numbers[1],
+            coefficients: numbers[2..].to_vec(),
+        })
+    }
+
+    /// The satkit model, with the divisor tables of its Cunningham recursion made as
+    /// satkit's parser makes them.
+    pub fn into_gravity(self, name: &str, tide_system: TideSystem) -> Gravity {
+        const DIM: usize = MAX_GRAVITY_DEGREE + 4;
+        let mut d1 = Matrix::<DIM, DIM>::zeros();
+        let mut d2 = Matrix::<DIM, DIM>::zeros();
+        for m in 0..(DIM - 1) {
+            if m > 0 {
+                d1[(m, m)] = (2 * m - 1) as f64
+            }
+            let n = m + 1;
+            d1[(n, m)] = (2 * n - 1) as f64 / (n - m) as f64;
+            for n in (m + 2)..(DIM - 1) {
+                d1[(n, m)] = (2 * n - 1) as f64 / (n - m) as f64;
+                d2[(n, m)] = (n + m - 1) as f64 / (n - m) as f64;
+            }
+        }
+        Gravity {
+            name: name.to_string(),
+            gravity_constant: self.gravity_constant_m3_s2,
+            radius: self.radius_m,
+            max_degree: self.max_degree,
+            tide_system,
+            coeffs: DMatrix::from_rows(self.shape.0, self.shape.1, &self.coefficients),
+            divisor_table: d1,
+            divisor_table2: d2,
+        }
+    }
 }
 
 impl Default for EarthGravity {

@@ -1,11 +1,13 @@
 //! # sail-env: the environment a solar sail flies through
 //!
-//! Pure models, no I/O, no mutable global state (only lazily parsed constant tables):
+//! Pure models, no I/O, no mutable global state (only lazily decoded constant tables,
+//! compiled in from `data/`):
 //!
 //! | module | model | paper |
 //! |---|---|---|
 //! | [`time`] | UTC, TT, TDB, UT1 (= UTC, no EOP) | §2.1 |
 //! | [`frames`] | GCRF ↔ ITRF by IAU 2006/2000A without EOP; WGS-84 geodetic; NED | Eq. 16 |
+//! | [`cip`] | the CIP's X, Y and the CIO locator s (IAU 2006/2000A series) | Eq. 16 |
 //! | [`gravity`] | EGM2008 to degree/order 2..70; Sun and Moon point masses | Eq. 1 |
 //! | [`ephemeris`] | analytic Sun (apparent) and Moon (Meeus ch. 47) in GCRF | Eqs. 1, 6–8 |
 //! | [`shadow`] | dual-cone shadow of the Earth and the Moon | §3.3.1 |
@@ -27,6 +29,7 @@
 //! ```
 
 pub mod atmosphere;
+pub mod cip;
 pub mod ephemeris;
 mod error;
 pub mod frames;
