@@ -15,8 +15,10 @@
 //!   [`FIELD_TABLE_REACH_M`] from the circle is evaluated directly;
 //! - every slow quantity (the pole, the Sun and Moon and their pull too) is interpolated
 //!   between slow nodes `slow_update_s` apart, placed where a two-body prediction puts
-//!   the spacecraft: quadratically through the segment's two nodes and the one before
-//!   (linearly in the first segment).
+//!   the spacecraft: by the cubic through the segment's two nodes and the two before
+//!   (the line, then the quadratic, in the first two segments); with historical space
+//!   weather, density only through the nodes of the same UTC day, so that it jumps at
+//!   midnight as the model's does.
 
 mod tables;
 
@@ -63,13 +65,13 @@ struct SlowNode {
 
 impl SlowNode {
     /// `Σ wᵢ·nodesᵢ` at `t_s`, quantity by quantity.
-    fn weighted(nodes: [&SlowNode; 3], w: [f64; 3], t_s: f64) -> SlowNode {
+    fn weighted(nodes: &[SlowNode; 4], w: &[f64; 4], t_s: f64) -> SlowNode {
         let sum = |f: fn(&SlowNode) -> Vector3<f64>| {
-            f(nodes[0]) * w[0] + f(nodes[1]) * w[1] + f(nodes[2]) * w[2]
+            f(&nodes[0]) * w[0] + f(&nodes[1]) * w[1] + f(&nodes[2]) * w[2] + f(&nodes[3]) * w[3]
         };
         SlowNode {
             t_s,
-            density_kg_m3: (0..3).map(|i| nodes[i].density_kg_m3 * w[i]).sum(),
+            density_kg_m3: (0..4).map(|i| nodes[i].density_kg_m3 * w[i]).sum(),
             b_gcrf_t: sum(|n| n.b_gcrf_t),
             gravity_beyond_j2_gcrf: sum(|n| n.gravity_beyond_j2_gcrf),
             pole_gcrf: sum(|n| n.pole_gcrf),
@@ -79,33 +81,117 @@ impl SlowNode {
     }
 }
 
-/// The slow nodes around the current segment: the one before it (when there is one),
-/// its start and its end, `slow_update_s` apart.
+/// Lagrange weights at `x` of nodes at x = −2, −1, 0, 1 (the last `count` of them):
+/// the line through the last two, the quadratic through three, the cubic through four.
+fn equally_spaced_weights(count: usize, x: f64) -> [f64; 4] {
+    match count {
+        2 => [0.0, 0.0, 1.0 - x, x],
+        3 => [0.0, 0.5 * x * (x - 1.0), 1.0 - x * x, 0.5 * x * (x + 1.0)],
+        _ => {
+            let (a, b, c, d) = (x + 2.0, x + 1.0, x, x - 1.0);
+            [
+                -b * c * d / 6.0,
+                a * c * d / 2.0,
+                -a * b * d / 2.0,
+                a * b * c / 6.0,
+            ]
+        }
+    }
+}
+
+/// Lagrange weights at `t` of nodes at any distinct `times`.
+fn lagrange_weights(times: &[f64], t: f64) -> Vec<f64> {
+    times
+        .iter()
+        .enumerate()
+        .map(|(i, ti)| {
+            times
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| *j != i)
+                .map(|(_, tj)| (t - tj) / (ti - tj))
+                .product()
+        })
+        .collect()
+}
+
+/// The slow nodes up to the current segment's end, `slow_update_s` apart: up to two
+/// before the segment, then its start and its end (the last `count` of `nodes`).
 #[derive(Clone, Copy, Debug)]
 struct SlowSegment {
-    previous: Option<SlowNode>,
-    start: SlowNode,
-    end: SlowNode,
+    nodes: [SlowNode; 4],
+    count: usize,
+    /// With historical space weather the density jumps at each UTC midnight, as the
+    /// drivers change: `Some(seconds from the run's start back to its UTC midnight)`.
+    density_day_start_s: Option<f64>,
+    /// Whether the nodes in use fall on two UTC days (and density must not be
+    /// interpolated across the midnight between them).
+    nodes_span_midnight: bool,
 }
 
 impl SlowSegment {
-    /// The slow quantities at `t_s` inside the segment: the quadratic through the three
-    /// nodes (its error a third order in the segment's length), or the line through
-    /// start and end in the first segment.
-    fn at(&self, t_s: f64) -> SlowNode {
-        let x = ((t_s - self.start.t_s) / (self.end.t_s - self.start.t_s)).clamp(0.0, 1.0);
-        match &self.previous {
-            Some(previous) => SlowNode::weighted(
-                [previous, &self.start, &self.end],
-                [0.5 * x * (x - 1.0), 1.0 - x * x, 0.5 * x * (x + 1.0)],
-                t_s,
-            ),
-            None => SlowNode::weighted(
-                [&self.start, &self.start, &self.end],
-                [0.0, 1.0 - x, x],
-                t_s,
-            ),
+    fn new(empty: SlowNode, density_day_start_s: Option<f64>) -> Self {
+        Self {
+            nodes: [empty; 4],
+            count: 0,
+            density_day_start_s,
+            nodes_span_midnight: false,
         }
+    }
+
+    fn start(&self) -> &SlowNode {
+        &self.nodes[2]
+    }
+
+    fn end(&self) -> &SlowNode {
+        &self.nodes[3]
+    }
+
+    /// Starts the next segment at the old end (or, first, at `start`), ending at `end`.
+    fn advance(&mut self, start: Option<SlowNode>, end: SlowNode) {
+        self.nodes.rotate_left(1);
+        if let Some(start) = start {
+            self.nodes[2] = start;
+            self.count = 1;
+        }
+        self.nodes[3] = end;
+        self.count = (self.count + 1).min(4);
+        let first = &self.nodes[4 - self.count];
+        self.nodes_span_midnight =
+            self.density_day_start_s.is_some() && self.utc_day(first.t_s) != self.utc_day(end.t_s);
+    }
+
+    /// The UTC day (counted from the run's first) of `t_s`, with historical space weather.
+    fn utc_day(&self, t_s: f64) -> f64 {
+        self.density_day_start_s
+            .map_or(0.0, |start| ((t_s - start) / 86_400.0).floor())
+    }
+
+    /// The slow quantities at `t_s` inside the segment: the cubic through the segment's
+    /// nodes and the two before it (its error a fourth order in the segment's length;
+    /// the line and the quadratic in the first two segments). Density is interpolated
+    /// through the nodes of `t_s`'s UTC day only, so that it jumps at midnight as the
+    /// model's does.
+    fn at(&self, t_s: f64) -> SlowNode {
+        let (start, end) = (self.start().t_s, self.end().t_s);
+        let t_s = t_s.clamp(start, end);
+        let x = (t_s - start) / (end - start);
+        // Nodes not yet filled (the first two segments) carry zero weight.
+        let mut node = SlowNode::weighted(&self.nodes, &equally_spaced_weights(self.count, x), t_s);
+        let nodes = &self.nodes[4 - self.count..];
+        if self.nodes_span_midnight {
+            let day = |t: f64| self.utc_day(t);
+            let same_day: Vec<&SlowNode> =
+                nodes.iter().filter(|n| day(n.t_s) == day(t_s)).collect();
+            let times: Vec<f64> = same_day.iter().map(|n| n.t_s).collect();
+            let w = lagrange_weights(&times, t_s);
+            node.density_kg_m3 = same_day
+                .iter()
+                .zip(w)
+                .map(|(n, w)| n.density_kg_m3 * w)
+                .sum();
+        }
+        node
     }
 }
 
@@ -163,11 +249,12 @@ impl EnvironmentModel {
             fixed_space_weather,
             slow_update_s: env.slow_update_s,
             tables,
-            slow: SlowSegment {
-                previous: None,
-                start: empty,
-                end: empty,
-            },
+            slow: SlowSegment::new(
+                empty,
+                fixed_space_weather
+                    .is_none()
+                    .then(|| (epoch.mjd_utc().floor() - epoch.mjd_utc()) * 86_400.0),
+            ),
             space_weather_day: std::cell::Cell::new(None),
         })
     }
@@ -315,29 +402,19 @@ impl EnvironmentModel {
         if self.fidelity == Fidelity::Exact {
             return Ok(());
         }
-        let (previous, start) = if t_s == 0.0 {
-            (None, self.slow_node(0.0, r_gcrf_m)?)
+        let start = if t_s == 0.0 {
+            Some(self.slow_node(0.0, r_gcrf_m)?)
         } else {
-            (
-                Some(self.slow.start),
-                SlowNode {
-                    t_s,
-                    ..self.slow.end
-                },
-            )
+            None
         };
-        let t_end = t_s + self.slow_update_s;
         let r_end = crate::orbit::kepler_position(
             r_gcrf_m,
             v_gcrf_m_s,
             self.slow_update_s,
             gravity::GM_EARTH_M3_S2,
         );
-        self.slow = SlowSegment {
-            previous,
-            start,
-            end: self.slow_node(t_end, &r_end)?,
-        };
+        let end = self.slow_node(t_s + self.slow_update_s, &r_end)?;
+        self.slow.advance(start, end);
         Ok(())
     }
 
@@ -362,5 +439,72 @@ impl EnvironmentModel {
             density_kg_m3: n.density_kg_m3,
             b_gcrf_t: n.b_gcrf_t,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::orbit::state_from_elements;
+
+    /// The `fast` conditions against the `exact` ones at the same times and places along a
+    /// J2 orbit of `paper-model-b` (its seven days, across six UTC midnights), at every control step
+    /// between the slow nodes: what the tables and the interpolation between nodes change.
+    #[test]
+    fn fast_conditions_follow_the_models_between_slow_nodes() {
+        let mut s = Scenario::preset("paper-model-b").unwrap();
+        s.duration_days = 7.0;
+        let epoch = Epoch::from_utc_str(&s.epoch_utc).unwrap();
+        let mut fast = EnvironmentModel::new(&s, epoch, None).unwrap();
+        s.environment.fidelity = Fidelity::Exact;
+        let exact = EnvironmentModel::new(&s, epoch, None).unwrap();
+        let (mut r, mut v) = state_from_elements(&s.orbit, gravity::GM_EARTH_M3_S2);
+        let acceleration =
+            |r: &Vector3<f64>| gravity::point_mass_j2_acceleration_gcrf(r, &Vector3::z());
+        let h = s.control_period_s();
+        let (mut density, mut field) = ((0.0, 0.0_f64), (0.0, 0.0_f64));
+        let steps = (s.duration_days * 86_400.0 / h) as usize;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            if fast.is_slow_node(k, h) {
+                fast.advance_slow(t, &r, &v).unwrap();
+            }
+            let (a, b) = (
+                fast.conditions(t, &r).unwrap(),
+                exact.conditions(t, &r).unwrap(),
+            );
+            let errors = (
+                (a.density_kg_m3 / b.density_kg_m3 - 1.0).abs(),
+                (a.b_gcrf_t - b.b_gcrf_t).norm() / b.b_gcrf_t.norm(),
+            );
+            density.0 += errors.0 * errors.0 / steps as f64;
+            field.0 += errors.1 * errors.1 / steps as f64;
+            // The first segment is a line (no node before it).
+            if t >= 2.0 * s.environment.slow_update_s {
+                density.1 = density.1.max(errors.0);
+                field.1 = field.1.max(errors.1);
+            }
+            // One RK4 step of point mass + J2.
+            let k1 = (v, acceleration(&r));
+            let k2 = (v + k1.1 * (h / 2.0), acceleration(&(r + k1.0 * (h / 2.0))));
+            let k3 = (v + k2.1 * (h / 2.0), acceleration(&(r + k2.0 * (h / 2.0))));
+            let k4 = (v + k3.1 * h, acceleration(&(r + k3.0 * h)));
+            r += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
+            v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+        }
+        let (density_rms, field_rms) = (density.0.sqrt(), field.0.sqrt());
+        // Now 1.1e-3 rms and 1.3e-2 worst (density), 5.4e-4 and 2.5e-3 (field); with the
+        // quadratic through three nodes and density interpolated across midnight they
+        // were 1.2e-3 and 2.5e-2, 1.6e-3 and 5.8e-3.
+        assert!(
+            density_rms < 1.3e-3 && density.1 < 2e-2,
+            "density {density_rms:e} rms, {:e} worst",
+            density.1
+        );
+        assert!(
+            field_rms < 7e-4 && field.1 < 5e-3,
+            "field {field_rms:e} rms, {:e} worst",
+            field.1
+        );
     }
 }
