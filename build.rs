@@ -1,8 +1,8 @@
 //! Links the `sail` binary as a position-dependent executable on Linux: a position-
-//! independent one spends most of a short run's start-up (about 3 ms of a 1-hour
-//! `sail run`) applying some 77,000 relocations and copying the pages they write
-//! (issue 10, `cargo bench --bench process`). Only the final link changes; every
-//! library is compiled as before.
+//! independent one spends 1.5–3 ms of every process (`sail --version` 3.0 against 1.4 ms)
+//! applying some 77,000 relocations and copying the pages they write (issue 10, `cargo
+//! bench --bench process`). Only the final link changes; every library is compiled as
+//! before.
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();

@@ -448,8 +448,8 @@ mod tests {
     use crate::orbit::state_from_elements;
 
     /// The `fast` conditions against the `exact` ones at the same times and places along a
-    /// J2 orbit of `paper-model-b` (its seven days, across six UTC midnights), at every control step
-    /// between the slow nodes: what the tables and the interpolation between nodes change.
+    /// J2 orbit of `paper-model-b` (its seven days, across six UTC midnights), at every
+    /// control step: what the tables and the interpolation between slow nodes change.
     #[test]
     fn fast_conditions_follow_the_models_between_slow_nodes() {
         let mut s = Scenario::preset("paper-model-b").unwrap();
