@@ -175,6 +175,28 @@ fn check_figures(markdown: &str, out: &Path, figures: &[PathBuf]) {
     }
 }
 
+/// Every Markdown document the report names is a file of this repository, named from its
+/// root (nothing outside it, such as the authors' reference notes), and the model it
+/// cites is the project's own `docs/model.md`.
+fn assert_cites_only_the_repository(markdown: &str) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let path_char = |c: char| c.is_ascii_alphanumeric() || "._/-".contains(c);
+    let cited: Vec<&str> = markdown
+        .split(|c: char| !path_char(c))
+        .filter(|word| word.ends_with(".md"))
+        .collect();
+    assert!(
+        cited.contains(&"docs/model.md"),
+        "the report does not cite docs/model.md"
+    );
+    for path in cited {
+        assert!(
+            !path.starts_with('/') && !path.starts_with("..") && root.join(path).is_file(),
+            "the report cites {path}, which is not a file of the repository"
+        );
+    }
+}
+
 #[test]
 fn the_report_reads_a_shortened_study_and_writes_every_section_and_figure() {
     let results = scratch("paper-results");
@@ -193,7 +215,7 @@ fn the_report_reads_a_shortened_study_and_writes_every_section_and_figure() {
     for quoted in ["3.85e-3", "11.86 %", "7.40e-6", "5.50e-6", "4.70e-6"] {
         assert!(markdown.contains(quoted), "the paper's {quoted} is missing");
     }
-    assert!(!markdown.contains("MODEL.md"));
+    assert_cites_only_the_repository(&markdown);
     assert!(markdown.contains("`sail run paper-model-b --set controller.control_period_s="));
     check_figures(&markdown, &out, &written.figures);
     check_glance_numbers(&markdown, &results);
