@@ -6,6 +6,9 @@
 //!
 //! `cargo bench --bench instructions`
 
+#[path = "common/processes.rs"]
+mod processes;
+
 use std::process::{Command, Stdio};
 
 /// The instructions callgrind counts for one `sail` process with `args`.
@@ -45,20 +48,7 @@ fn main() {
         return;
     }
     println!("{:<48} {:>14}", "process", "instructions");
-    for (what, args) in [
-        (
-            "sail run paper-model-b --days 0.0416667 (1 h)",
-            vec!["run", "paper-model-b", "--days", "0.0416667"],
-        ),
-        (
-            "sail run paper-model-b (7 days)",
-            vec!["run", "paper-model-b"],
-        ),
-        (
-            "sail run physical-model-b (7 days)",
-            vec!["run", "physical-model-b"],
-        ),
-    ] {
-        println!("{what:<48} {:>12.1} M", instructions(&args) as f64 / 1e6);
+    for (what, args) in processes::PROCESSES {
+        println!("{what:<48} {:>12.1} M", instructions(args) as f64 / 1e6);
     }
 }

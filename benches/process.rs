@@ -4,6 +4,9 @@
 //!
 //! `cargo bench --bench process`
 
+#[path = "common/processes.rs"]
+mod processes;
+
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -26,21 +29,8 @@ fn wall_times(args: &[&str], count: usize) -> Vec<Duration> {
 
 fn main() {
     println!("{:<44} {:>9} {:>9}", "process", "best", "median");
-    for (what, args) in [
-        (
-            "sail run paper-model-b (7 days)",
-            vec!["run", "paper-model-b"],
-        ),
-        (
-            "sail run paper-model-b --days 0.0416667 (1 h)",
-            vec!["run", "paper-model-b", "--days", "0.0416667"],
-        ),
-        (
-            "sail run physical-model-b (7 days)",
-            vec!["run", "physical-model-b"],
-        ),
-    ] {
-        let times = wall_times(&args, 20);
+    for (what, args) in processes::PROCESSES {
+        let times = wall_times(args, 20);
         let ms = |d: Duration| d.as_secs_f64() * 1e3;
         println!(
             "{what:<44} {:>6.1} ms {:>6.1} ms",

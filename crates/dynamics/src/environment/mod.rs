@@ -87,15 +87,7 @@ fn equally_spaced_weights(count: usize, x: f64) -> [f64; 4] {
     match count {
         2 => [0.0, 0.0, 1.0 - x, x],
         3 => [0.0, 0.5 * x * (x - 1.0), 1.0 - x * x, 0.5 * x * (x + 1.0)],
-        _ => {
-            let (a, b, c, d) = (x + 2.0, x + 1.0, x, x - 1.0);
-            [
-                -b * c * d / 6.0,
-                a * c * d / 2.0,
-                -a * b * d / 2.0,
-                a * b * c / 6.0,
-            ]
-        }
+        _ => tables::cubic_weights([x + 2.0, x + 1.0, x, x - 1.0]),
     }
 }
 
@@ -164,7 +156,7 @@ impl SlowSegment {
     /// The UTC day (counted from the run's first) of `t_s`, with historical space weather.
     fn utc_day(&self, t_s: f64) -> f64 {
         self.density_day_start_s
-            .map_or(0.0, |start| ((t_s - start) / 86_400.0).floor())
+            .map_or(0.0, |start| tables::utc_day(start, t_s))
     }
 
     /// The slow quantities at `t_s` inside the segment: the cubic through the segment's
@@ -253,7 +245,7 @@ impl EnvironmentModel {
                 empty,
                 fixed_space_weather
                     .is_none()
-                    .then(|| (epoch.mjd_utc().floor() - epoch.mjd_utc()) * 86_400.0),
+                    .then(|| tables::utc_day_start_s(&epoch)),
             ),
             space_weather_day: std::cell::Cell::new(None),
         })

@@ -32,13 +32,30 @@ const DAY_S: f64 = 86_400.0;
 /// Lagrange weights of the four nodes 0, 1, 2, 3 at `x` (cubic, error O(h⁴); most
 /// accurate for x in [1, 2]).
 fn lagrange_weights(x: f64) -> [f64; 4] {
-    let (a, b, c, d) = (x, x - 1.0, x - 2.0, x - 3.0);
+    cubic_weights([x, x - 1.0, x - 2.0, x - 3.0])
+}
+
+/// The cubic Lagrange weights of four equally spaced nodes, given the distances
+/// `[a, b, c, d]` from the point to each node in units of their spacing.
+pub(super) fn cubic_weights([a, b, c, d]: [f64; 4]) -> [f64; 4] {
     [
         -b * c * d / 6.0,
         a * c * d / 2.0,
         -a * b * d / 2.0,
         a * b * c / 6.0,
     ]
+}
+
+/// Seconds from `epoch` back to the start of its UTC day (≤ 0).
+pub(super) fn utc_day_start_s(epoch: &Epoch) -> f64 {
+    (epoch.mjd_utc().floor() - epoch.mjd_utc()) * DAY_S
+}
+
+/// The UTC day of `t_s` seconds into a run, counted from the run's first day, whose
+/// midnight is `day_start_s` (from [`utc_day_start_s`]): the day whose space weather
+/// the density model uses.
+pub(super) fn utc_day(day_start_s: f64, t_s: f64) -> f64 {
+    ((t_s - day_start_s) / DAY_S).floor()
 }
 
 /// What the density and field tables depend on besides the epoch.
@@ -209,7 +226,7 @@ impl DensityTable {
         // The node's secular J2 drift, −(3/2) n J2 (R/a)² cos i.
         let j2 = -(5.0_f64).sqrt() * gravity::EGM2008_C20;
         let ratio = gravity::EGM2008_RADIUS_M / a;
-        let day_start_s = (epoch.mjd_utc().floor() - epoch.mjd_utc()) * DAY_S;
+        let day_start_s = utc_day_start_s(&epoch);
         let days = ((span_s - day_start_s) / DAY_S).floor() as usize + 1;
         Self {
             epoch,
@@ -291,7 +308,7 @@ impl DensityTable {
             return None;
         }
         let since_day = t_s - self.day_start_s;
-        let d = (since_day / DAY_S).floor().max(0.0) as usize;
+        let d = utc_day(self.day_start_s, t_s).max(0.0) as usize;
         if (d + 1) * ROWS_PER_DAY > self.rows.len() {
             return None;
         }
