@@ -247,20 +247,20 @@ impl RunSummary {
 /// control step. An invalid scenario is an error; a saturated or tumbling spacecraft is a
 /// result.
 ///
-/// In `fast` fidelity a second thread builds the environment tables in time order while
-/// the run goes (the run builds what it reaches first itself).
+/// In `fast` fidelity a second thread builds the environment tables ahead of the run
+/// while it goes (the run builds what it reaches first itself). That thread is not
+/// waited for: told to stop when the run ends, it finishes the table entry it is on.
 pub fn run(s: &Scenario, observer: &mut impl Observer) -> Result<RunSummary, ScenarioError> {
     if s.environment.fidelity == Fidelity::Exact || validate(s).is_err() {
         return run_with_tables(s, None, observer);
     }
     let tables = Arc::new(EnvironmentTables::for_run(s));
-    let stop = AtomicBool::new(false);
-    std::thread::scope(|scope| {
-        scope.spawn(|| tables.prepare(&stop));
-        let summary = run_with_tables(s, Some(tables.clone()), observer);
-        stop.store(true, Ordering::Relaxed);
-        summary
-    })
+    let stop = Arc::new(AtomicBool::new(false));
+    let (helper_tables, helper_stop) = (Arc::clone(&tables), Arc::clone(&stop));
+    std::thread::spawn(move || helper_tables.prepare(&helper_stop));
+    let summary = run_with_tables(s, Some(tables), observer);
+    stop.store(true, Ordering::Relaxed);
+    summary
 }
 
 /// [`run`], with the `fast` path's environment tables supplied: runs of a study that

@@ -2,9 +2,9 @@
 //! drivers it needs.
 
 use crate::frames::Geodetic;
+use crate::space_weather::DailyRecord;
 use crate::time::Epoch;
 use crate::EnvError;
-use nrlmsise00::drivers::Drivers;
 use nrlmsise00::{Input, MagneticActivity, Model};
 
 /// The drivers of NRLMSISE-00 as the paper's set-up uses them.
@@ -47,30 +47,21 @@ impl SpaceWeather {
     }
 
     /// The historical drivers for the date of `epoch` from the record embedded in
-    /// `nrlmsise00` (CelesTrak's space-weather file): the previous day's observed F10.7,
-    /// the 81-day centred F10.7A and the day's Ap. A date outside the record (which
-    /// includes the 40 days before its end, where the centred average cannot be formed)
-    /// is an error, never a silent default.
+    /// `nrlmsise00` (GFZ Potsdam's), read from [`crate::space_weather`]: the previous
+    /// day's observed F10.7, the 81-day centred F10.7A and the day's Ap. A date outside
+    /// the record (which includes the 40 days before its end, where the centred average
+    /// cannot be formed) is an error, never a silent default.
     pub fn historical(epoch: &Epoch) -> Result<Self, EnvError> {
-        let drivers = Drivers::embedded();
-        let set = drivers.at(epoch.mjd_utc()).map_err(|_| {
-            let (first, last) = (drivers.first_usable_day(), drivers.last_usable_day());
-            EnvError::SpaceWeatherOutOfRange {
+        let record = DailyRecord::embedded();
+        let day = record
+            .day(epoch.mjd_utc())
+            .ok_or_else(|| EnvError::SpaceWeatherOutOfRange {
                 utc: epoch.utc_string(),
-                first: mjd_day_to_date(first),
-                last: mjd_day_to_date(last),
-            }
-        })?;
-        let ap = match set.magnetic {
-            MagneticActivity::History { ap } => ap[0],
-            MagneticActivity::Daily { ap } => ap,
-            MagneticActivity::Off { daily_ap } => daily_ap,
-        };
-        Ok(Self {
-            f107: set.f107,
-            f107a: set.f107_average,
-            ap,
-        })
+                first: mjd_day_to_date(record.first_day()),
+                last: mjd_day_to_date(record.last_day()),
+            })?;
+        let (f107, f107a, ap) = day.values();
+        Ok(Self { f107, f107a, ap })
     }
 }
 

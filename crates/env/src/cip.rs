@@ -98,7 +98,13 @@ impl XysSeries {
     }
 
     /// Reads the layout of [`XysSeries::to_bytes`]; `None` if the bytes do not hold it.
-    pub fn from_bytes(mut bytes: &[u8]) -> Option<Self> {
+    pub fn from_bytes(bytes: &[u8]) -> Option<Self> {
+        Self::from_bytes_abridged(bytes, 0.0)
+    }
+
+    /// [`XysSeries::from_bytes`] without the terms whose amplitude `√(a_s² + a_c²)` is
+    /// below `min_amplitude_uas`.
+    pub fn from_bytes_abridged(mut bytes: &[u8], min_amplitude_uas: f64) -> Option<Self> {
         let mut take = |n: usize| -> Option<&[u8]> {
             let (head, rest) = (bytes.get(..n)?, bytes.get(n..)?);
             bytes = rest;
@@ -112,11 +118,15 @@ impl XysSeries {
                     let raw = take(TERM_BYTES)?;
                     let f64_at =
                         |at: usize| f64::from_le_bytes(raw[at..at + 8].try_into().unwrap());
-                    terms.push(Term {
-                        sine_uas: f64_at(0),
-                        cosine_uas: f64_at(8),
-                        multipliers: std::array::from_fn(|i| raw[16 + i] as i8),
-                    });
+                    let (sine_uas, cosine_uas) = (f64_at(0), f64_at(8));
+                    let amplitude_sq = sine_uas * sine_uas + cosine_uas * cosine_uas;
+                    if amplitude_sq >= min_amplitude_uas * min_amplitude_uas {
+                        terms.push(Term {
+                            sine_uas,
+                            cosine_uas,
+                            multipliers: std::array::from_fn(|i| raw[16 + i] as i8),
+                        });
+                    }
                 }
             }
             Some(series)
@@ -130,11 +140,29 @@ impl XysSeries {
     }
 }
 
+/// The series file's bytes.
+const EMBEDDED_BYTES: &[u8] = include_bytes!("../data/iers-2010-tab5.2-xys.bin");
+
 /// The embedded series, decoded once.
 pub fn embedded() -> &'static XysSeries {
     static SERIES: OnceLock<XysSeries> = OnceLock::new();
     SERIES.get_or_init(|| {
-        XysSeries::from_bytes(include_bytes!("../data/iers-2010-tab5.2-xys.bin"))
+        XysSeries::from_bytes(EMBEDDED_BYTES).expect("the embedded CIP series file has its layout")
+    })
+}
+
+/// The smallest amplitude of the terms [`abridged`] keeps, µas.
+pub const ABRIDGED_MIN_AMPLITUDE_UAS: f64 = 5.0;
+
+/// The embedded series without the terms below [`ABRIDGED_MIN_AMPLITUDE_UAS`]: 587 of
+/// the 2,941 terms, so a fifth of the cost. X, Y and s differ from the full series by
+/// at most 7.4e-10 rad from 1990 to 2060 (`tests/embedded_tables.rs`; 5 mm at the
+/// sail's orbit radius), within what the tables interpolating between daily nodes
+/// resolve (1e-9 rad). The `exact` path keeps the full series.
+pub fn abridged() -> &'static XysSeries {
+    static SERIES: OnceLock<XysSeries> = OnceLock::new();
+    SERIES.get_or_init(|| {
+        XysSeries::from_bytes_abridged(EMBEDDED_BYTES, ABRIDGED_MIN_AMPLITUDE_UAS)
             .expect("the embedded CIP series file has its layout")
     })
 }
@@ -187,8 +215,8 @@ fn fundamental_arguments(t: f64) -> [f64; 14] {
 }
 
 /// X, Y (radians) and s (radians) at `t_tt` Julian centuries of TT since J2000, without
-/// the celestial-pole offsets dX, dY.
-pub fn x_y_s(t_tt: f64) -> (f64, f64, f64) {
+/// the celestial-pole offsets dX, dY, from `series` ([`embedded`] or [`abridged`]).
+pub fn x_y_s(series: &XysSeries, t_tt: f64) -> (f64, f64, f64) {
     let t = t_tt;
     let arguments = fundamental_arguments(t);
     // Polynomial parts (Eq. 5.16, arcseconds; Table 5.2d, µas).
@@ -219,7 +247,6 @@ pub fn x_y_s(t_tt: f64) -> (f64, f64, f64) {
         ),
         94.0,
     );
-    let series = embedded();
     let x = series.x.sum(t, &arguments).mul_add(1.0e-6, x0) * ARCSEC_TO_RAD;
     let y = series.y.sum(t, &arguments).mul_add(1.0e-6, y0) * ARCSEC_TO_RAD;
     let s = ((s0 + series.s.sum(t, &arguments)) * 1.0e-6).mul_add(ARCSEC_TO_RAD, -(x * y / 2.0));

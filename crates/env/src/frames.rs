@@ -150,7 +150,12 @@ pub fn earth_rotation_angle_rad(mjd_ut1: f64) -> f64 {
 /// rotation (the full nutation series, ~90 µs); it changes by less than 1e-9 rad a
 /// minute, so callers that need it often tabulate it (see [`PrecessionNutationTable`]).
 pub fn cirs_to_gcrf(epoch: &Epoch) -> Matrix3<f64> {
-    let (x, y, s) = crate::cip::x_y_s(epoch.julian_centuries_tt());
+    cirs_to_gcrf_from(crate::cip::embedded(), epoch)
+}
+
+/// [`cirs_to_gcrf`] from the given series of X, Y and s.
+fn cirs_to_gcrf_from(series: &crate::cip::XysSeries, epoch: &Epoch) -> Matrix3<f64> {
+    let (x, y, s) = crate::cip::x_y_s(series, epoch.julian_centuries_tt());
     // IERS Conventions 2010, Eqs. 5.6–5.7 and 5.10: Q = R3(−E) R2(−d) R3(E) R3(s), with
     // E and d the CIP's spherical angles (satkit's quaternion form, as its qcirs2gcrs).
     let e = f64::atan2(y, x);
@@ -180,9 +185,11 @@ pub fn gcrf_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
 ///
 /// `Q(t)` is precession (linear) plus nutation, whose shortest significant periods are
 /// 5.6 and 13.7 days, so entry-wise cubic (Catmull–Rom) interpolation between nodes a day
-/// apart stays within 1e-9 rad of the series (6 hours apart: 1e-10 rad). The
-/// Earth-rotation factor is always evaluated exactly; when no leap second falls inside the table, UT1 (= UTC) is counted
-/// from the start without calendar arithmetic.
+/// apart stays within 1e-9 rad of the series (6 hours apart: 1e-10 rad). The nodes are
+/// computed from the abridged series ([`crate::cip::abridged`], a fifth of the cost,
+/// within 7.4e-10 rad of the full one). The Earth-rotation factor is always evaluated
+/// exactly; when no leap second falls inside the table, UT1 (= UTC) is counted from the
+/// start without calendar arithmetic.
 #[derive(Clone, Debug)]
 pub struct PrecessionNutationTable {
     start: Epoch,
@@ -197,8 +204,9 @@ impl PrecessionNutationTable {
     /// node more on each side so that the cubic has its four nodes everywhere.
     pub fn new(start: Epoch, span_s: f64, step_s: f64) -> Self {
         let count = (span_s / step_s).ceil().max(1.0) as usize + 1;
+        let abridged = crate::cip::abridged();
         let nodes: Vec<Matrix3<f64>> = (-1..=count as isize)
-            .map(|k| cirs_to_gcrf(&start.plus_seconds(k as f64 * step_s)))
+            .map(|k| cirs_to_gcrf_from(abridged, &start.plus_seconds(k as f64 * step_s)))
             .collect();
         let end = start.plus_seconds((count - 1) as f64 * step_s);
         let utc_span_s = (end.mjd_utc() - start.mjd_utc()) * crate::time::SECONDS_PER_DAY;

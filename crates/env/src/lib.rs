@@ -11,7 +11,8 @@
 //! | [`gravity`] | EGM2008 to degree/order 2..70; Sun and Moon point masses | Eq. 1 |
 //! | [`ephemeris`] | analytic Sun (apparent) and Moon (Meeus ch. 47) in GCRF | Eqs. 1, 6–8 |
 //! | [`shadow`] | dual-cone shadow of the Earth and the Moon | §3.3.1 |
-//! | [`atmosphere`] | NRLMSISE-00 with anomalous oxygen, historical space weather | Eq. 10 |
+//! | [`atmosphere`] | NRLMSISE-00 with anomalous oxygen | Eq. 10 |
+//! | [`space_weather`] | the historical daily drivers of NRLMSISE-00 | Eq. 10 |
 //! | [`magnetic`] | WMM2020 / WMM2025 | Eqs. 15–17 |
 //!
 //! Each model is a plain function of an [`Epoch`] and a position. [`evaluate`] runs all of
@@ -36,6 +37,7 @@ pub mod frames;
 pub mod gravity;
 pub mod magnetic;
 pub mod shadow;
+pub mod space_weather;
 pub mod time;
 
 pub use atmosphere::SpaceWeather;

@@ -1,5 +1,5 @@
-//! The pre-parsed tables in `data/` against the text files satkit embeds, from which
-//! they were made, and the models built on them against satkit's own, bit for bit.
+//! The pre-parsed tables in `data/` against what satkit and nrlmsise00 embed, from which
+//! they were made, and the models built on them against those crates' own, bit for bit.
 //!
 //! `SAIL_WRITE_TABLES=1 cargo test -p sail-env --test embedded_tables` rewrites the files
 //! (the way they were made); without it, the test fails if a file differs from what
@@ -7,7 +7,8 @@
 
 use sail_env::cip::{self, Series, Term, XysSeries, POWERS, STORED_MULTIPLIERS};
 use sail_env::gravity::{EarthGravity, StoredGravity};
-use sail_env::{frames, Epoch};
+use sail_env::space_weather::{DailyDrivers, DailyRecord};
+use sail_env::{frames, Epoch, SpaceWeather};
 use satkit::earthgravity::Gravity;
 use std::path::PathBuf;
 
@@ -26,7 +27,7 @@ fn check_or_write(name: &str, bytes: &[u8]) {
     let stored = std::fs::read(&path).unwrap();
     assert!(
         stored == bytes,
-        "{} differs from satkit's text ({} bytes against {}); \
+        "{} differs from what its crate embeds ({} bytes against {}); \
         SAIL_WRITE_TABLES=1 rewrites it",
         path.display(),
         stored.len(),
@@ -138,4 +139,86 @@ fn the_egm2008_file_is_satkits_parse_of_its_gfc() {
             }
         }
     }
+}
+
+#[test]
+fn the_space_weather_file_is_nrlmsise00s_record_day_by_day() {
+    use nrlmsise00::drivers::Drivers;
+    use nrlmsise00::MagneticActivity;
+    let drivers = Drivers::embedded();
+    let (first, last) = (drivers.first_usable_day(), drivers.last_usable_day());
+    let days: Vec<DailyDrivers> = (first..=last)
+        .map(|mjd| {
+            let set = drivers.at(mjd as f64).unwrap();
+            let MagneticActivity::History { ap } = set.magnetic else {
+                panic!("MJD {mjd}: the record gives the Ap history")
+            };
+            let day = DailyDrivers {
+                f107_tenths: (set.f107 * 10.0).round() as u16,
+                ap: ap[0] as u16,
+                f107a: set.f107_average,
+            };
+            assert_eq!(
+                day.values(),
+                (set.f107, set.f107_average, ap[0]),
+                "MJD {mjd}"
+            );
+            day
+        })
+        .collect();
+    let bytes = DailyRecord::to_bytes(i32::try_from(first).unwrap(), &days);
+    check_or_write("nrlmsise00-drivers-daily.bin", &bytes);
+
+    let record = DailyRecord::embedded();
+    assert_eq!((record.first_day(), record.last_day()), (first, last));
+    for mjd in first..=last {
+        for fraction in [0.0, 0.37, 0.999] {
+            let epoch = Epoch::from_mjd_utc(mjd as f64 + fraction);
+            let ours = SpaceWeather::historical(&epoch).unwrap();
+            let set = drivers.at(epoch.mjd_utc()).unwrap();
+            let MagneticActivity::History { ap } = set.magnetic else {
+                unreachable!()
+            };
+            let theirs = [set.f107, set.f107_average, ap[0]];
+            let ours = [ours.f107, ours.f107a, ours.ap];
+            assert_eq!(
+                ours.map(f64::to_bits),
+                theirs.map(f64::to_bits),
+                "MJD {mjd}"
+            );
+        }
+    }
+    for outside in [first as f64 - 0.5, last as f64 + 1.0] {
+        assert!(drivers.at(outside).is_err());
+        assert!(SpaceWeather::historical(&Epoch::from_mjd_utc(outside)).is_err());
+    }
+}
+
+#[test]
+fn the_abridged_cip_series_stays_within_its_stated_error() {
+    // Every 1.3 days from 1990 to 2060 (MJD 47892 to 73459): X, Y and s of the abridged
+    // series against the full one.
+    let (full, abridged) = (cip::embedded(), cip::abridged());
+    let terms = |s: &XysSeries| -> usize {
+        [&s.x, &s.y, &s.s]
+            .iter()
+            .flat_map(|series| series.by_power.iter().map(Vec::len))
+            .sum()
+    };
+    assert_eq!((terms(full), terms(abridged)), (2941, 587));
+    let mut worst = 0.0_f64;
+    let mut mjd = 47_892.0;
+    while mjd < 73_459.0 {
+        let t = Epoch::from_mjd_utc(mjd).julian_centuries_tt();
+        let (a, b) = (cip::x_y_s(full, t), cip::x_y_s(abridged, t));
+        worst = worst.max(
+            (a.0 - b.0)
+                .abs()
+                .max((a.1 - b.1).abs())
+                .max((a.2 - b.2).abs()),
+        );
+        mjd += 1.3;
+    }
+    println!("abridged CIP series: worst difference {worst:e} rad");
+    assert!(worst < 7.4e-10, "{worst:e} rad");
 }

@@ -10,6 +10,9 @@ use std::f64::consts::{PI, TAU};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::OnceLock;
 
+/// Spacing of the times at which [`EnvironmentTables::prepare`] looks ahead, seconds.
+const PREPARE_STEP_S: f64 = 60.0;
+
 /// Sun and Moon node spacing, seconds.
 const EPHEMERIS_STEP_S: f64 = 3_600.0;
 /// Precession-nutation node spacing, seconds.
@@ -56,6 +59,36 @@ pub(super) fn utc_day_start_s(epoch: &Epoch) -> f64 {
 /// the density model uses.
 pub(super) fn utc_day(day_start_s: f64, t_s: f64) -> f64 {
     ((t_s - day_start_s) / DAY_S).floor()
+}
+
+/// A table entry, built once by whichever thread claims it first: a run claims what it
+/// needs and waits if another thread is building it; the preparing thread skips what is
+/// claimed, so that the two threads build different entries.
+struct Entry<T> {
+    claimed: AtomicBool,
+    value: OnceLock<T>,
+}
+
+impl<T> Entry<T> {
+    fn new() -> Self {
+        Self {
+            claimed: AtomicBool::new(false),
+            value: OnceLock::new(),
+        }
+    }
+
+    /// The value, built here unless another thread is building it.
+    fn get_or_build(&self, build: impl FnOnce() -> T) -> &T {
+        self.claimed.store(true, Ordering::Relaxed);
+        self.value.get_or_init(build)
+    }
+
+    /// Builds the value unless some thread has claimed it.
+    fn build_unclaimed(&self, build: impl FnOnce() -> T) {
+        if !self.claimed.swap(true, Ordering::Relaxed) {
+            self.value.get_or_init(build);
+        }
+    }
 }
 
 /// What the density and field tables depend on besides the epoch.
@@ -142,20 +175,33 @@ impl EnvironmentTables {
         epoch == Some(self.epoch) && span_s <= self.span_s && self.key == FieldKey::of(scenario)
     }
 
-    /// Builds the density rows and field grid points in time order until done or `stop`
-    /// is set (what a second thread does while a single run starts). A run builds those
-    /// it reaches first itself; either way each is built once.
+    /// Builds the density rows and field grid points that a run on the nominal orbit
+    /// looks up, in the order it looks them up (every minute of its span), until done or
+    /// `stop` is set: what a second thread does while a single run goes. Entries a run
+    /// has claimed are left to it, so each is built once; the entries of one time are
+    /// taken in the order opposite to the run's, so that from the first node on the two
+    /// threads build different ones.
     pub fn prepare(&self, stop: &AtomicBool) {
-        let points = self.magnetic.as_ref().map_or(0, |g| g.points.len());
-        for i in 0..points.max(self.density.rows.len()) {
-            if stop.load(Ordering::Relaxed) {
-                return;
+        let steps = (self.span_s / PREPARE_STEP_S).ceil() as usize;
+        for k in 0..=steps {
+            let t_s = k as f64 * PREPARE_STEP_S;
+            let r_gcrf_m = self.density.nominal_position(t_s);
+            let rows = self.density.rows_around(t_s, &r_gcrf_m);
+            for index in rows.into_iter().flat_map(|(rows, _)| rows).rev() {
+                if stop.load(Ordering::Relaxed) {
+                    return;
+                }
+                self.density.build_unclaimed(index, &self.precession);
             }
-            if let Some(grids) = self.magnetic.as_ref().filter(|g| i < g.points.len()) {
-                let _ = grids.point(i);
-            }
-            if i < self.density.rows.len() {
-                let _ = self.density.row(i, &self.precession);
+            let Some(grids) = &self.magnetic else {
+                continue;
+            };
+            let r_itrf_m = self.precession.gcrf_to_itrf_at(t_s) * r_gcrf_m;
+            for (index, _) in grids.stencil(t_s, &r_itrf_m).into_iter().flatten().rev() {
+                if stop.load(Ordering::Relaxed) {
+                    return;
+                }
+                grids.build_unclaimed(index);
             }
         }
     }
@@ -214,8 +260,12 @@ pub(super) struct DensityTable {
     inclination_rad: f64,
     raan0_rad: f64,
     raan_rate_rad_s: f64,
+    /// The nominal argument of latitude at the epoch, rad, and its secular rate (two-body
+    /// and J2), rad/s: where [`EnvironmentTables::prepare`] expects the run.
+    latitude_argument0_rad: f64,
+    latitude_argument_rate_rad_s: f64,
     /// Day d's row k at `d * ROWS_PER_DAY + k`, each built on first use.
-    rows: Vec<OnceLock<Result<DensityRow, EnvError>>>,
+    rows: Vec<Entry<Result<DensityRow, EnvError>>>,
 }
 
 impl DensityTable {
@@ -228,6 +278,7 @@ impl DensityTable {
         let ratio = gravity::EGM2008_RADIUS_M / a;
         let day_start_s = utc_day_start_s(&epoch);
         let days = ((span_s - day_start_s) / DAY_S).floor() as usize + 1;
+        let cos_i_sq = i.cos() * i.cos();
         Self {
             epoch,
             radius_m: a,
@@ -236,7 +287,12 @@ impl DensityTable {
             inclination_rad: i,
             raan0_rad: s.orbit.raan_deg.to_radians(),
             raan_rate_rad_s: -1.5 * n * j2 * ratio * ratio * i.cos(),
-            rows: (0..days * ROWS_PER_DAY).map(|_| OnceLock::new()).collect(),
+            latitude_argument0_rad: (s.orbit.arg_periapsis_deg + s.orbit.true_anomaly_deg)
+                .to_radians(),
+            // ω̇ + Ṁ of a circular orbit: n [1 + (3/4) J2 (R/a)² (8 cos² i − 2)].
+            latitude_argument_rate_rad_s: n
+                * (1.0 + 0.75 * j2 * ratio * ratio * (8.0 * cos_i_sq - 2.0)),
+            rows: (0..days * ROWS_PER_DAY).map(|_| Entry::new()).collect(),
         }
     }
 
@@ -250,6 +306,14 @@ impl DensityTable {
         )
     }
 
+    /// Where the nominal orbit puts the spacecraft at `t_s`, GCRF, m.
+    fn nominal_position(&self, t_s: f64) -> Vector3<f64> {
+        let (node, normal) = self.plane(t_s);
+        let (sin_u, cos_u) =
+            (self.latitude_argument0_rad + self.latitude_argument_rate_rad_s * t_s).sin_cos();
+        (node * cos_u + normal.cross(&node) * sin_u) * self.radius_m
+    }
+
     /// Row `index` (day `index / 13`, 2-hour step `index % 13` of it), built on first use:
     /// the model at the 24 nodes with that day's space weather, as trigonometric
     /// coefficients.
@@ -258,19 +322,28 @@ impl DensityTable {
         index: usize,
         precession: &PrecessionNutationTable,
     ) -> &Result<DensityRow, EnvError> {
-        self.rows[index].get_or_init(|| {
-            let day_t0 = self.day_start_s + (index / ROWS_PER_DAY) as f64 * DAY_S;
-            let space_weather = match &self.space_weather {
-                SpaceWeatherSource::Fixed { f107, f107a, ap } => {
-                    SpaceWeather::new(*f107, *f107a, *ap)?
-                }
-                SpaceWeatherSource::Historical(_) => {
-                    SpaceWeather::historical(&self.epoch.plus_seconds(day_t0 + 0.5 * DAY_S))?
-                }
-            };
-            let t_s = day_t0 + (index % ROWS_PER_DAY) as f64 * DENSITY_ROW_S;
-            Ok(self.sampled_row(t_s, &space_weather, precession))
-        })
+        self.rows[index].get_or_build(|| self.built_row(index, precession))
+    }
+
+    /// Builds row `index` unless a thread has claimed it.
+    fn build_unclaimed(&self, index: usize, precession: &PrecessionNutationTable) {
+        self.rows[index].build_unclaimed(|| self.built_row(index, precession));
+    }
+
+    fn built_row(
+        &self,
+        index: usize,
+        precession: &PrecessionNutationTable,
+    ) -> Result<DensityRow, EnvError> {
+        let day_t0 = self.day_start_s + (index / ROWS_PER_DAY) as f64 * DAY_S;
+        let space_weather = match &self.space_weather {
+            SpaceWeatherSource::Fixed { f107, f107a, ap } => SpaceWeather::new(*f107, *f107a, *ap)?,
+            SpaceWeatherSource::Historical(_) => {
+                SpaceWeather::historical(&self.epoch.plus_seconds(day_t0 + 0.5 * DAY_S))?
+            }
+        };
+        let t_s = day_t0 + (index % ROWS_PER_DAY) as f64 * DENSITY_ROW_S;
+        Ok(self.sampled_row(t_s, &space_weather, precession))
     }
 
     fn sampled_row(
@@ -295,14 +368,11 @@ impl DensityTable {
         [log_density, log_gradient].map(|s| fourier_coefficients(&s))
     }
 
-    /// Density at `t_s` and `r_gcrf_m`, kg/m³, or `None` beyond the table's reach.
-    fn lookup(
-        &self,
-        t_s: f64,
-        r_gcrf_m: &Vector3<f64>,
-        precession: &PrecessionNutationTable,
-    ) -> Option<Result<f64, EnvError>> {
-        let (node, normal) = self.plane(t_s);
+    /// The four rows that serve `t_s` and `r_gcrf_m` (those of its UTC day around the
+    /// time, the middle interval where there is one) and the time in row steps from the
+    /// first, or `None` beyond the table's reach.
+    fn rows_around(&self, t_s: f64, r_gcrf_m: &Vector3<f64>) -> Option<([usize; 4], f64)> {
+        let (_, normal) = self.plane(t_s);
         let dh = r_gcrf_m.norm() - self.radius_m;
         if r_gcrf_m.dot(&normal).abs() > FIELD_TABLE_REACH_M || dh.abs() > FIELD_TABLE_REACH_M {
             return None;
@@ -312,21 +382,33 @@ impl DensityTable {
         if (d + 1) * ROWS_PER_DAY > self.rows.len() {
             return None;
         }
-        // Four rows of the day around the time, the middle interval where there is one.
         let x = (since_day - d as f64 * DAY_S) / DENSITY_ROW_S;
         let first = (x.floor() - 1.0).clamp(0.0, (ROWS_PER_DAY - 4) as f64);
+        let rows = std::array::from_fn(|i| d * ROWS_PER_DAY + first as usize + i);
+        Some((rows, x - first))
+    }
+
+    /// Density at `t_s` and `r_gcrf_m`, kg/m³, or `None` beyond the table's reach.
+    fn lookup(
+        &self,
+        t_s: f64,
+        r_gcrf_m: &Vector3<f64>,
+        precession: &PrecessionNutationTable,
+    ) -> Option<Result<f64, EnvError>> {
+        let (rows, x) = self.rows_around(t_s, r_gcrf_m)?;
+        let (node, normal) = self.plane(t_s);
+        let dh = r_gcrf_m.norm() - self.radius_m;
         let basis = fourier_basis(
             r_gcrf_m
                 .dot(&normal.cross(&node))
                 .atan2(r_gcrf_m.dot(&node)),
         );
         let (mut ln_rho, mut gradient) = (0.0, 0.0);
-        for (i, w) in lagrange_weights(x - first).iter().enumerate() {
-            let [ln_rho_row, gradient_row] =
-                match self.row(d * ROWS_PER_DAY + first as usize + i, precession) {
-                    Ok(row) => row,
-                    Err(e) => return Some(Err(e.clone())),
-                };
+        for (row, w) in rows.into_iter().zip(lagrange_weights(x)) {
+            let [ln_rho_row, gradient_row] = match self.row(row, precession) {
+                Ok(row) => row,
+                Err(e) => return Some(Err(e.clone())),
+            };
             ln_rho += w * dot(ln_rho_row, &basis);
             gradient += w * dot(gradient_row, &basis);
         }
@@ -386,7 +468,7 @@ pub(super) struct MagneticGrids {
     radius_m: f64,
     /// Grid b's point (row i, column j) at `(b * GRID_LATITUDES + i) * GRID_LONGITUDES + j`,
     /// ITRF, T, each evaluated on first use.
-    points: Vec<OnceLock<Result<Vector3<f64>, EnvError>>>,
+    points: Vec<Entry<Result<Vector3<f64>, EnvError>>>,
 }
 
 const GRID_LATITUDES: usize = (180.0 / GRID_STEP_DEG) as usize + 1;
@@ -399,7 +481,7 @@ impl MagneticGrids {
             epoch,
             radius_m,
             points: (0..grids * GRID_LATITUDES * GRID_LONGITUDES)
-                .map(|_| OnceLock::new())
+                .map(|_| Entry::new())
                 .collect(),
         }
     }
@@ -414,20 +496,27 @@ impl MagneticGrids {
 
     /// Point `index` of the grids (see [`MagneticGrids::points`]), evaluated on first use.
     fn point(&self, index: usize) -> &Result<Vector3<f64>, EnvError> {
-        self.points[index].get_or_init(|| {
-            let per_grid = GRID_LATITUDES * GRID_LONGITUDES;
-            let grid = index / per_grid;
-            let (i, j) = (
-                (index % per_grid) / GRID_LONGITUDES,
-                index % GRID_LONGITUDES,
-            );
-            let date = self
-                .epoch
-                .plus_seconds((grid as f64 + 0.5) * GRID_BLOCK_DAYS * DAY_S);
-            let position = Geodetic::from_itrf(&self.node(i, j));
-            let b_ned = magnetic::field_ned_t_on_date(&date, &position)?;
-            Ok(position.ned_to_itrf() * b_ned)
-        })
+        self.points[index].get_or_build(|| self.evaluated_point(index))
+    }
+
+    /// Evaluates point `index` unless a thread has claimed it.
+    fn build_unclaimed(&self, index: usize) {
+        self.points[index].build_unclaimed(|| self.evaluated_point(index));
+    }
+
+    fn evaluated_point(&self, index: usize) -> Result<Vector3<f64>, EnvError> {
+        let per_grid = GRID_LATITUDES * GRID_LONGITUDES;
+        let grid = index / per_grid;
+        let (i, j) = (
+            (index % per_grid) / GRID_LONGITUDES,
+            index % GRID_LONGITUDES,
+        );
+        let date = self
+            .epoch
+            .plus_seconds((grid as f64 + 0.5) * GRID_BLOCK_DAYS * DAY_S);
+        let position = Geodetic::from_itrf(&self.node(i, j));
+        let b_ned = magnetic::field_ned_t_on_date(&date, &position)?;
+        Ok(position.ned_to_itrf() * b_ned)
     }
 
     /// The index of grid `grid`'s point at row `i` and column `j`, either of which may run
@@ -445,8 +534,9 @@ impl MagneticGrids {
             + j.rem_euclid(GRID_LONGITUDES as isize) as usize
     }
 
-    /// B at `t_s` and `r_itrf_m`, ITRF, T, or `None` beyond the radial reach.
-    fn lookup(&self, t_s: f64, r_itrf_m: &Vector3<f64>) -> Option<Result<Vector3<f64>, EnvError>> {
+    /// The 16 points of the bicubic at `t_s` and `r_itrf_m` and their weights, or `None`
+    /// beyond the radial reach.
+    fn stencil(&self, t_s: f64, r_itrf_m: &Vector3<f64>) -> Option<[(usize, f64); 16]> {
         let radius = r_itrf_m.norm();
         if (radius - self.radius_m).abs() > FIELD_TABLE_REACH_M {
             return None;
@@ -461,18 +551,24 @@ impl MagneticGrids {
             lagrange_weights(x - i0 + 1.0),
             lagrange_weights(y - j0 + 1.0),
         );
+        Some(std::array::from_fn(|k| {
+            let (di, dj) = (k / 4, k % 4);
+            let (i, j) = (i0 as isize + di as isize - 1, j0 as isize + dj as isize - 1);
+            (Self::index(grid, i, j), wi[di] * wj[dj])
+        }))
+    }
+
+    /// B at `t_s` and `r_itrf_m`, ITRF, T, or `None` beyond the radial reach.
+    fn lookup(&self, t_s: f64, r_itrf_m: &Vector3<f64>) -> Option<Result<Vector3<f64>, EnvError>> {
         let mut b_itrf = Vector3::zeros();
-        for (di, wi) in wi.iter().enumerate() {
-            for (dj, wj) in wj.iter().enumerate() {
-                let (i, j) = (i0 as isize + di as isize - 1, j0 as isize + dj as isize - 1);
-                match self.point(Self::index(grid, i, j)) {
-                    Ok(b) => b_itrf += b * (wi * wj),
-                    Err(e) => return Some(Err(e.clone())),
-                }
+        for (index, weight) in self.stencil(t_s, r_itrf_m)? {
+            match self.point(index) {
+                Ok(b) => b_itrf += b * weight,
+                Err(e) => return Some(Err(e.clone())),
             }
         }
         // The dipole's r⁻³.
-        Some(Ok(b_itrf * (self.radius_m / radius).powi(3)))
+        Some(Ok(b_itrf * (self.radius_m / r_itrf_m.norm()).powi(3)))
     }
 }
 
