@@ -2,7 +2,7 @@
 //! (Eqs. 4–18, 24, 32), for inputs held over a control period.
 
 use crate::attitude::{self, AttitudeQuaternion};
-use crate::environment::EnvironmentModel;
+use crate::environment::{Conditions, EnvironmentModel};
 use crate::forces;
 use crate::integrator::State;
 use crate::scenario::{Optics, Scenario};
@@ -277,10 +277,22 @@ impl<'a> Plant<'a> {
         y: &StateVector,
         held: &Held,
     ) -> Result<Evaluation, EnvError> {
+        let cond = env.conditions(t_s, &y.fixed_rows::<3>(0).into_owned())?;
+        Ok(self.evaluate_in(env, &cond, t_s, y, held))
+    }
+
+    /// [`Plant::evaluate`] with the environment's conditions at (t, r) already known.
+    pub fn evaluate_in(
+        &self,
+        env: &EnvironmentModel,
+        cond: &Conditions,
+        t_s: f64,
+        y: &StateVector,
+        held: &Held,
+    ) -> Evaluation {
         let x = Kinematics::unpack(y);
         let (r, v, w) = (x.r_gcrf_m, x.v_gcrf_m_s, x.omega_body_rad_s);
         let c = attitude::dcm_icrf_to_body(&x.q_icrf_to_body.normalize());
-        let cond = env.conditions(t_s, &r)?;
 
         // SRP (Eqs. 5–9), shadowed by the Earth and the Moon.
         let to_sun = cond.sun_gcrf_m - r;
@@ -338,11 +350,11 @@ impl<'a> Plant<'a> {
         rate[8] = q_dot.j;
         rate[9] = q_dot.k;
         rate.fixed_rows_mut::<3>(10).copy_from(&w_dot);
-        Ok(Evaluation {
+        Evaluation {
             rate,
             torques,
             sun_dir_body,
             shadow_fraction: shadow,
-        })
+        }
     }
 }

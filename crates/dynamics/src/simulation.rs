@@ -360,12 +360,17 @@ impl<'a> Run<'a> {
             let t = k as f64 * self.period_s;
             let x = Kinematics::unpack(&y);
             self.update_environment(k, t, &x)?;
-            let (sun_gcrf_m, _) = self.env.sun_moon(t);
-            let control = self
-                .avionics
-                .step(&self.plant, t, &x, &sun_gcrf_m, &mut self.held);
+            let conditions = self
+                .env
+                .conditions(t, &x.r_gcrf_m)
+                .map_err(|error| Failure::Environment { t_s: t, error })?;
+            let control =
+                self.avionics
+                    .step(&self.plant, t, &x, &conditions.sun_gcrf_m, &mut self.held);
             report_events(observer, t, &control);
-            let now = self.evaluate(t, &y)?;
+            let now = self
+                .plant
+                .evaluate_in(&self.env, &conditions, t, &y, &self.held);
             observer.step(&self.sample(t, &x, &control, &now));
             if k < self.steps {
                 y = self.integrate(t, &y, &now.rate)?;
@@ -382,12 +387,6 @@ impl<'a> Run<'a> {
                 .map_err(|error| Failure::Environment { t_s: t, error })?;
         }
         Ok(())
-    }
-
-    fn evaluate(&self, t: f64, y: &StateVector) -> Result<Evaluation, Failure> {
-        self.plant
-            .evaluate(&self.env, t, y, &self.held)
-            .map_err(|error| Failure::Environment { t_s: t, error })
     }
 
     fn sample<'s>(

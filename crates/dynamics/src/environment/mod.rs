@@ -256,21 +256,13 @@ impl EnvironmentModel {
         self.epoch.plus_seconds(t_s)
     }
 
-    /// Geocentric Sun and Moon, GCRF, m.
-    pub fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
-        match &self.tables {
-            Some(_) => {
-                let node = self.slow.at(t_s);
-                (node.sun_gcrf_m, node.moon_gcrf_m)
-            }
-            None => {
-                let e = self.epoch_at(t_s);
-                (
-                    ephemeris::sun_position_gcrf(&e),
-                    ephemeris::moon_position_gcrf(&e),
-                )
-            }
-        }
+    /// Geocentric Sun and Moon from the analytic theories (the `exact` path), GCRF, m.
+    fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let e = self.epoch_at(t_s);
+        (
+            ephemeris::sun_position_gcrf(&e),
+            ephemeris::moon_position_gcrf(&e),
+        )
     }
 
     /// Velocity of the co-rotating atmosphere at `r_gcrf_m` (Eq. 12), GCRF, m/s: the

@@ -77,8 +77,12 @@ impl<T> Entry<T> {
         }
     }
 
-    /// The value, built here unless another thread is building it.
+    /// The value, built here unless another thread is building it. A built value is
+    /// read without writing anything, so the threads of a study share it untouched.
     fn get_or_build(&self, build: impl FnOnce() -> T) -> &T {
+        if let Some(value) = self.value.get() {
+            return value;
+        }
         self.claimed.store(true, Ordering::Relaxed);
         self.value.get_or_init(build)
     }
