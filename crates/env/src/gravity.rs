@@ -177,7 +177,7 @@ impl StoredGravity {
             Some(u32::from_le_bytes(bytes.get(4 * i..4 * i + 4)?.try_into().ok()?) as usize)
         };
         let (rows, columns, max_degree) = (u32_at(0)?, u32_at(1)?, u32_at(2)?);
-        let numbers: Vec<f64> = bytes
+        let mut numbers: Vec<f64> = bytes
             .get(12..)?
             .chunks_exact(8)
             .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
@@ -185,12 +185,13 @@ impl StoredGravity {
         if numbers.len() != 2 + rows * columns || bytes.len() != 12 + 8 * numbers.len() {
             return None;
         }
+        let coefficients = numbers.split_off(2);
         Some(Self {
             shape: (rows, columns),
             max_degree,
             gravity_constant_m3_s2: numbers[0],
             radius_m: numbers[1],
-            coefficients: numbers[2..].to_vec(),
+            coefficients,
         })
     }
 

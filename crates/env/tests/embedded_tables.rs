@@ -146,23 +146,24 @@ fn the_space_weather_file_is_nrlmsise00s_record_day_by_day() {
     use nrlmsise00::drivers::Drivers;
     use nrlmsise00::MagneticActivity;
     let drivers = Drivers::embedded();
+    // (F10.7, F10.7A, Ap) as the crate's `Drivers::at` gives them.
+    let theirs = |mjd: f64| -> [f64; 3] {
+        let set = drivers.at(mjd).unwrap();
+        let MagneticActivity::History { ap } = set.magnetic else {
+            panic!("MJD {mjd}: the record gives the Ap history")
+        };
+        [set.f107, set.f107_average, ap[0]]
+    };
     let (first, last) = (drivers.first_usable_day(), drivers.last_usable_day());
     let days: Vec<DailyDrivers> = (first..=last)
         .map(|mjd| {
-            let set = drivers.at(mjd as f64).unwrap();
-            let MagneticActivity::History { ap } = set.magnetic else {
-                panic!("MJD {mjd}: the record gives the Ap history")
-            };
+            let [f107, f107a, ap] = theirs(mjd as f64);
             let day = DailyDrivers {
-                f107_tenths: (set.f107 * 10.0).round() as u16,
-                ap: ap[0] as u16,
-                f107a: set.f107_average,
+                f107_tenths: (f107 * 10.0).round() as u16,
+                ap: ap as u16,
+                f107a,
             };
-            assert_eq!(
-                day.values(),
-                (set.f107, set.f107_average, ap[0]),
-                "MJD {mjd}"
-            );
+            assert_eq!(day.values(), (f107, f107a, ap), "MJD {mjd}");
             day
         })
         .collect();
@@ -175,15 +176,10 @@ fn the_space_weather_file_is_nrlmsise00s_record_day_by_day() {
         for fraction in [0.0, 0.37, 0.999] {
             let epoch = Epoch::from_mjd_utc(mjd as f64 + fraction);
             let ours = SpaceWeather::historical(&epoch).unwrap();
-            let set = drivers.at(epoch.mjd_utc()).unwrap();
-            let MagneticActivity::History { ap } = set.magnetic else {
-                unreachable!()
-            };
-            let theirs = [set.f107, set.f107_average, ap[0]];
             let ours = [ours.f107, ours.f107a, ours.ap];
             assert_eq!(
                 ours.map(f64::to_bits),
-                theirs.map(f64::to_bits),
+                theirs(epoch.mjd_utc()).map(f64::to_bits),
                 "MJD {mjd}"
             );
         }

@@ -463,7 +463,7 @@ mod tests {
             );
             density.0 += errors.0 * errors.0 / steps as f64;
             field.0 += errors.1 * errors.1 / steps as f64;
-            // The first segment is a line (no node before it).
+            // The first two segments are a line and a quadratic (fewer nodes before them).
             if t >= 2.0 * s.environment.slow_update_s {
                 density.1 = density.1.max(errors.0);
                 field.1 = field.1.max(errors.1);
