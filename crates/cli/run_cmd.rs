@@ -49,11 +49,7 @@ pub struct RunArgs {
 /// Runs `sail run`.
 pub fn run_command(args: &RunArgs) -> Result<()> {
     let mut scenario = scenario_cmd::load(&args.scenario)?;
-    let mut overrides = args.set.clone();
-    if let Some(days) = args.days {
-        overrides.push(format!("duration_days={days}"));
-    }
-    scenario_cmd::apply_overrides(&mut scenario, &overrides)?;
+    scenario_cmd::apply_overrides(&mut scenario, &args.set, args.days)?;
     if let Some(path) = &args.timeseries {
         check_timeseries_target(path)?;
     }

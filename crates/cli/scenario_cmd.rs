@@ -53,28 +53,40 @@ pub fn load(name_or_file: &str) -> Result<Scenario> {
     Ok(scenario)
 }
 
-/// Applies `PATH=VALUE` overrides in order, then validates the result once (so that
-/// fields that must agree, such as the three optical shares, can be set one at a time).
-pub fn apply_overrides(scenario: &mut Scenario, overrides: &[String]) -> Result<()> {
-    let mut pairs = Vec::new();
+/// Applies `PATH=VALUE` overrides in order, then `days` (`--days`) if given, then validates
+/// the result once (so that fields that must agree, such as the three optical shares, can
+/// be set one at a time). `--days` sets its typed field directly: the round trip of a
+/// whole scenario through TOML that a path takes costs a one-hour run 0.2 ms.
+pub fn apply_overrides(
+    scenario: &mut Scenario,
+    overrides: &[String],
+    days: Option<f64>,
+) -> Result<()> {
+    let mut updated = scenario.clone();
+    let mut paths_set = Vec::new();
     for item in overrides {
         let Some((path, value)) = item.split_once('=') else {
             bail!("--set {item:?}: expected PATH=VALUE, e.g. --set spacecraft.mass_kg=5");
         };
-        let value = paths::parse_value(value);
+        let path = path.trim();
         // Type errors name the flag they came from.
-        paths::set_unchecked(&mut scenario.clone(), path.trim(), value.clone())
+        paths::set_unchecked(&mut updated, path, paths::parse_value(value))
             .map_err(|e| anyhow::anyhow!("--set {item}: {e}"))?;
-        pairs.push((path.trim().to_string(), value));
+        paths_set.push(path);
     }
-    paths::set_all(scenario, &pairs).map_err(|e| {
-        let blamed = pairs.iter().position(|(path, _)| {
-            matches!(&e, paths::PathError::Invalid(v) if path.starts_with(&v.path) || v.path.starts_with(path.as_str()))
-        });
-        match blamed.map(|k| overrides[k].as_str()) {
-            Some(item) if item.starts_with("duration_days=") => anyhow::anyhow!("--days: {e}"),
-            Some(item) => anyhow::anyhow!("--set {item}: {e}"),
+    if let Some(days) = days {
+        updated.duration_days = days;
+    }
+    sail_dynamics::validate(&updated).map_err(|e| {
+        let touches = |path: &str| path.starts_with(&e.path) || e.path.starts_with(path);
+        if days.is_some() && touches("duration_days") {
+            return anyhow::anyhow!("--days: {e}");
+        }
+        match paths_set.iter().position(|path| touches(path)) {
+            Some(k) => anyhow::anyhow!("--set {}: {e}", overrides[k]),
             None => anyhow::anyhow!("the overrides together give {e}"),
         }
-    })
+    })?;
+    *scenario = updated;
+    Ok(())
 }

@@ -11,6 +11,7 @@ use crate::EnvError;
 use nalgebra::{Matrix3, Vector3};
 use satkit::Quaternion;
 use std::f64::consts::{PI, TAU};
+use std::sync::OnceLock;
 
 /// WGS-84 semi-major axis, metres.
 pub const WGS84_A_M: f64 = 6_378_137.0;
@@ -187,7 +188,8 @@ pub fn gcrf_to_itrf(epoch: &Epoch) -> Matrix3<f64> {
 /// 5.6 and 13.7 days, so entry-wise cubic (Catmull–Rom) interpolation between nodes a day
 /// apart stays within 1e-9 rad of the series (6 hours apart: 1e-10 rad). The nodes are
 /// computed from the abridged series ([`crate::cip::abridged`], a fifth of the cost,
-/// within 7.4e-10 rad of the full one). The Earth-rotation factor is always evaluated
+/// within 7.4e-10 rad of the full one), each when first needed (a process that runs a
+/// day does not compute a week's). The Earth-rotation factor is always evaluated
 /// exactly; when no leap second falls inside the table, UT1 (= UTC) is counted from the
 /// start without calendar arithmetic.
 #[derive(Clone, Debug)]
@@ -196,7 +198,8 @@ pub struct PrecessionNutationTable {
     start_era_rad: f64,
     leap_free: bool,
     step_s: f64,
-    nodes: Vec<Matrix3<f64>>,
+    /// Node i at (i − 1)·`step_s`.
+    nodes: Vec<OnceLock<Matrix3<f64>>>,
 }
 
 impl PrecessionNutationTable {
@@ -204,10 +207,6 @@ impl PrecessionNutationTable {
     /// node more on each side so that the cubic has its four nodes everywhere.
     pub fn new(start: Epoch, span_s: f64, step_s: f64) -> Self {
         let count = (span_s / step_s).ceil().max(1.0) as usize + 1;
-        let abridged = crate::cip::abridged();
-        let nodes: Vec<Matrix3<f64>> = (-1..=count as isize)
-            .map(|k| cirs_to_gcrf_from(abridged, &start.plus_seconds(k as f64 * step_s)))
-            .collect();
         let end = start.plus_seconds((count - 1) as f64 * step_s);
         let utc_span_s = (end.mjd_utc() - start.mjd_utc()) * crate::time::SECONDS_PER_DAY;
         Self {
@@ -215,8 +214,16 @@ impl PrecessionNutationTable {
             start_era_rad: earth_rotation_angle_rad(start.mjd_ut1()),
             leap_free: (utc_span_s - end.seconds_since(&start)).abs() < 1e-3,
             step_s,
-            nodes,
+            nodes: (0..count + 2).map(|_| OnceLock::new()).collect(),
         }
+    }
+
+    /// Node `i` (at (i − 1)·step), computed on first use.
+    fn node(&self, i: usize) -> &Matrix3<f64> {
+        self.nodes[i].get_or_init(|| {
+            let at = self.start.plus_seconds((i as f64 - 1.0) * self.step_s);
+            cirs_to_gcrf_from(crate::cip::abridged(), &at)
+        })
     }
 
     /// `Q` at `seconds` after the table start (clamped to the tabulated span).
@@ -226,7 +233,7 @@ impl PrecessionNutationTable {
         let position = (seconds / self.step_s).clamp(0.0, (n - 3) as f64);
         let k = (position.floor() as usize).min(n - 4);
         let [w0, w1, w2, w3] = catmull_rom_weights(position - k as f64);
-        let p = &self.nodes[k..k + 4];
+        let p: [&Matrix3<f64>; 4] = std::array::from_fn(|i| self.node(k + i));
         p[0] * w0 + p[1] * w1 + p[2] * w2 + p[3] * w3
     }
 

@@ -3,9 +3,7 @@
 
 use crate::EnvError;
 use nalgebra::Vector3;
-use satkit::earthgravity::{Gravity, TideSystem};
-use satkit::mathtypes::{DMatrix, Matrix};
-use std::sync::OnceLock;
+use satkit::earthgravity::Gravity;
 
 /// EGM2008 gravitational parameter, m³/s² (the model's own).
 pub const GM_EARTH_M3_S2: f64 = 3.986_004_415e14;
@@ -64,12 +62,11 @@ impl EarthGravity {
     }
 
     /// Gravitational acceleration (central term included) in ITRF, m/s², at an ITRF
-    /// position in metres. Montenbruck & Gill Eq. 3.33, as implemented by satkit with the
-    /// embedded EGM2008 coefficients (tide-free C20, as the ICGEM file gives it).
+    /// position in metres. Montenbruck & Gill Eq. 3.33 with the EGM2008 coefficients
+    /// embedded in satkit (tide-free C20, as the ICGEM file gives it), computed as satkit
+    /// computes it, bit for bit (see the `harmonics` module).
     pub fn acceleration_itrf(&self, r_itrf_m: &Vector3<f64>) -> Vector3<f64> {
-        let position = satkit::Vector3::from_array([r_itrf_m.x, r_itrf_m.y, r_itrf_m.z]);
-        let a = egm2008().accel(&position, self.degree, self.order);
-        Vector3::new(a[0], a[1], a[2])
+        crate::harmonics::acceleration_itrf(self.degree, self.order, r_itrf_m)
     }
 }
 
@@ -107,26 +104,14 @@ pub fn point_mass_j2_acceleration_gcrf(
     -mu_r3 * (r_gcrf_m * (1.0 + k * (1.0 - z2)) + pole_gcrf * (2.0 * k * z))
 }
 
-/// The EGM2008 coefficients compiled into satkit (to degree 70), decoded once from
-/// `data/egm2008-satkit.bin`: satkit's own parse of its embedded `EGM2008.gfc`, stored by
-/// `tests/embedded_tables.rs` (which checks it against that parse, bit for bit) so that a
-/// process does not inflate and parse the text at start-up.
-///
-/// Never satkit's loader: it prefers a file in a data directory if one happens to exist,
-/// which would make results depend on the machine.
-fn egm2008() -> &'static Gravity {
-    static TABLE: OnceLock<Gravity> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let stored = StoredGravity::from_bytes(include_bytes!("../data/egm2008-satkit.bin"))
-            .expect("the embedded EGM2008 table has its layout");
-        stored.into_gravity("EGM2008", TideSystem::TideFree)
-    })
-}
-
-/// The numbers of a satkit [`Gravity`] model, in the layout of the data file: little-endian
-/// u32 rows, columns and maximum degree (of the source file), f64 GM (m³/s²) and reference
-/// radius (m), then the coefficient matrix row by row as f64 (satkit's layout: C_nm at
-/// (n, m), S_nm at (m − 1, n), unnormalised).
+/// The numbers of a satkit [`Gravity`] model, in the layout of `data/egm2008-satkit.bin`
+/// (satkit's own parse of its embedded `EGM2008.gfc`, written by `tests/embedded_tables.rs`,
+/// which checks it against that parse): little-endian u32 rows, columns and maximum degree
+/// (of the source file), f64 GM (m³/s²) and reference radius (m), then the coefficient
+/// matrix row by row as f64 (satkit's layout: C_nm at (n, m), S_nm at (m − 1, n),
+/// unnormalised). The simulator reads the degree it needs straight from those bytes
+/// (`harmonics`), never through satkit's loader, which prefers a file in a data directory
+/// if one happens to exist and would make results depend on the machine.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StoredGravity {
     /// Rows and columns of the coefficient matrix.
@@ -193,35 +178,6 @@ impl StoredGravity {
             radius_m: numbers[1],
             coefficients,
         })
-    }
-
-    /// The satkit model, with the divisor tables of its Cunningham recursion made as
-    /// satkit's parser makes them.
-    pub fn into_gravity(self, name: &str, tide_system: TideSystem) -> Gravity {
-        const DIM: usize = MAX_GRAVITY_DEGREE + 4;
-        let mut d1 = Matrix::<DIM, DIM>::zeros();
-        let mut d2 = Matrix::<DIM, DIM>::zeros();
-        for m in 0..(DIM - 1) {
-            if m > 0 {
-                d1[(m, m)] = (2 * m - 1) as f64
-            }
-            let n = m + 1;
-            d1[(n, m)] = (2 * n - 1) as f64 / (n - m) as f64;
-            for n in (m + 2)..(DIM - 1) {
-                d1[(n, m)] = (2 * n - 1) as f64 / (n - m) as f64;
-                d2[(n, m)] = (n + m - 1) as f64 / (n - m) as f64;
-            }
-        }
-        Gravity {
-            name: name.to_string(),
-            gravity_constant: self.gravity_constant_m3_s2,
-            radius: self.radius_m,
-            max_degree: self.max_degree,
-            tide_system,
-            coeffs: DMatrix::from_rows(self.shape.0, self.shape.1, &self.coefficients),
-            divisor_table: d1,
-            divisor_table2: d2,
-        }
     }
 }
 

@@ -35,6 +35,7 @@ pub mod ephemeris;
 mod error;
 pub mod frames;
 pub mod gravity;
+mod harmonics;
 pub mod magnetic;
 pub mod shadow;
 pub mod space_weather;

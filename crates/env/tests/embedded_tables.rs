@@ -111,31 +111,33 @@ fn the_egm2008_file_is_satkits_parse_of_its_gfc() {
         StoredGravity::from_bytes(&stored.to_bytes()).as_ref(),
         Some(&stored)
     );
-    let rebuilt = stored.into_gravity(&parsed.name, parsed.tide_system);
-    assert_eq!(rebuilt.name, "EGM2008");
-    assert_eq!(
-        rebuilt.tide_system,
-        satkit::earthgravity::TideSystem::TideFree
-    );
-    assert_eq!(rebuilt.divisor_table, parsed.divisor_table);
-    assert_eq!(rebuilt.divisor_table2, parsed.divisor_table2);
-    assert_eq!(rebuilt.gravity_constant, sail_env::gravity::GM_EARTH_M3_S2);
-    assert_eq!(rebuilt.radius, sail_env::gravity::EGM2008_RADIUS_M);
+    assert_eq!(parsed.gravity_constant, sail_env::gravity::GM_EARTH_M3_S2);
+    assert_eq!(parsed.radius, sail_env::gravity::EGM2008_RADIUS_M);
 
-    // The field the simulator evaluates, against satkit's parse, at every degree.
+    // The field the simulator evaluates (its own code, from the same numbers), against
+    // satkit's parse, at every degree, at orders 0, 1, half the degree and the degree, on
+    // points at three radii.
     for degree in 2..=70 {
-        let ours = EarthGravity::new(degree).unwrap();
-        for k in 0..7 {
-            let angle = 0.9 * k as f64 + 0.1 * degree as f64;
-            let r = 7.078e6 * nalgebra::Vector3::new(angle.cos() * 0.8, angle.sin() * 0.8, 0.6);
-            let a = ours.acceleration_itrf(&r);
-            let b = parsed.accel(
-                &satkit::Vector3::from_array([r.x, r.y, r.z]),
-                degree,
-                degree,
-            );
-            for i in 0..3 {
-                assert_eq!(a[i].to_bits(), b[i].to_bits(), "degree {degree}, point {k}");
+        for order in [0, 1, degree / 2, degree] {
+            let ours = EarthGravity::with_order(degree, order).unwrap();
+            for k in 0..7 {
+                let angle = 0.9 * k as f64 + 0.1 * degree as f64;
+                let radius = [7.078e6, 6.5e6, 4.2e7][k % 3];
+                let r = radius
+                    * nalgebra::Vector3::new(
+                        angle.cos() * 0.8,
+                        angle.sin() * 0.8,
+                        0.6 - 0.1 * k as f64,
+                    );
+                let a = ours.acceleration_itrf(&r);
+                let b = parsed.accel(&satkit::Vector3::from_array([r.x, r.y, r.z]), degree, order);
+                for i in 0..3 {
+                    assert_eq!(
+                        a[i].to_bits(),
+                        b[i].to_bits(),
+                        "degree {degree}, order {order}, point {k}"
+                    );
+                }
             }
         }
     }

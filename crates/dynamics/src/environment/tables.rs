@@ -125,8 +125,9 @@ pub struct EnvironmentTables {
     span_s: f64,
     pub(super) key: FieldKey,
     pub(super) precession: PrecessionNutationTable,
-    /// (Sun, Moon) from −1 h, hourly.
-    ephemeris: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// (Sun, Moon) from −1 h, hourly, each computed on first use (a week's 195 nodes
+    /// took a millisecond before a run could start).
+    ephemeris: Vec<Entry<(Vector3<f64>, Vector3<f64>)>>,
     pub(super) density: DensityTable,
     pub(super) magnetic: Option<MagneticGrids>,
 }
@@ -145,21 +146,12 @@ impl EnvironmentTables {
     pub fn new(scenario: &Scenario, span_s: f64) -> Self {
         let epoch = Epoch::from_utc_str(&scenario.epoch_utc).expect("a validated scenario");
         let count = (span_s / EPHEMERIS_STEP_S).ceil() as usize + 3;
-        let ephemeris = (0..count)
-            .map(|k| {
-                let e = epoch.plus_seconds((k as f64 - 1.0) * EPHEMERIS_STEP_S);
-                (
-                    ephemeris::sun_position_gcrf(&e),
-                    ephemeris::moon_position_gcrf(&e),
-                )
-            })
-            .collect();
         let key = FieldKey::of(scenario);
         Self {
             epoch,
             span_s,
             precession: PrecessionNutationTable::new(epoch, span_s, PRECESSION_STEP_S),
-            ephemeris,
+            ephemeris: (0..count).map(|_| Entry::new()).collect(),
             density: DensityTable::new(scenario, epoch, span_s),
             magnetic: key
                 .magnetic_field
@@ -179,7 +171,7 @@ impl EnvironmentTables {
         epoch == Some(self.epoch) && span_s <= self.span_s && self.key == FieldKey::of(scenario)
     }
 
-    /// Builds the density rows and field grid points that a run on the nominal orbit
+    /// Builds the Sun and Moon nodes, density rows and field grid points that a run on the nominal orbit
     /// looks up, in the order it looks them up (every minute of its span), until done or
     /// `stop` is set: what a second thread does while a single run goes. Entries a run
     /// has claimed are left to it, so each is built once; the entries of one time are
@@ -189,6 +181,10 @@ impl EnvironmentTables {
         let steps = (self.span_s / PREPARE_STEP_S).ceil() as usize;
         for k in 0..=steps {
             let t_s = k as f64 * PREPARE_STEP_S;
+            let (first, _) = self.ephemeris_nodes_around(t_s);
+            for node in (first..first + 4).rev() {
+                self.ephemeris[node].build_unclaimed(|| self.ephemeris_node(node));
+            }
             let r_gcrf_m = self.density.nominal_position(t_s);
             let rows = self.density.rows_around(t_s, &r_gcrf_m);
             for index in rows.into_iter().flat_map(|(rows, _)| rows).rev() {
@@ -210,13 +206,29 @@ impl EnvironmentTables {
         }
     }
 
-    /// Geocentric Sun and Moon at `t_s`, GCRF, m (cubic between hourly nodes).
-    pub(super) fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    /// The first of the four Sun and Moon nodes around `t_s` and their weights.
+    fn ephemeris_nodes_around(&self, t_s: f64) -> (usize, [f64; 4]) {
         let n = self.ephemeris.len();
         let position = (t_s / EPHEMERIS_STEP_S + 1.0).clamp(1.0, (n - 2) as f64);
         let k = (position.floor() as usize).min(n - 3);
-        let w = catmull_rom_weights(position - k as f64);
-        let p = &self.ephemeris[k - 1..k + 3];
+        (k - 1, catmull_rom_weights(position - k as f64))
+    }
+
+    /// Sun and Moon node `k` (at (k − 1) hours), GCRF, m.
+    fn ephemeris_node(&self, k: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let e = self.epoch.plus_seconds((k as f64 - 1.0) * EPHEMERIS_STEP_S);
+        (
+            ephemeris::sun_position_gcrf(&e),
+            ephemeris::moon_position_gcrf(&e),
+        )
+    }
+
+    /// Geocentric Sun and Moon at `t_s`, GCRF, m (cubic between hourly nodes).
+    pub(super) fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let (first, w) = self.ephemeris_nodes_around(t_s);
+        let p: [_; 4] = std::array::from_fn(|i| {
+            *self.ephemeris[first + i].get_or_build(|| self.ephemeris_node(first + i))
+        });
         let sun = p[0].0 * w[0] + p[1].0 * w[1] + p[2].0 * w[2] + p[3].0 * w[3];
         let moon = p[0].1 * w[0] + p[1].1 * w[1] + p[2].1 * w[2] + p[3].1 * w[3];
         (sun, moon)
@@ -471,8 +483,9 @@ pub(super) struct MagneticGrids {
     epoch: Epoch,
     radius_m: f64,
     /// Grid b's point (row i, column j) at `(b * GRID_LATITUDES + i) * GRID_LONGITUDES + j`,
-    /// ITRF, T, each evaluated on first use.
-    points: Vec<Entry<Result<Vector3<f64>, EnvError>>>,
+    /// ITRF, T, each evaluated on first use (the rare error boxed, so that the entries
+    /// of a run's grid are 48 bytes, not 96: a one-hour process touches 14 fewer pages).
+    points: Vec<Entry<Result<Vector3<f64>, Box<EnvError>>>>,
 }
 
 const GRID_LATITUDES: usize = (180.0 / GRID_STEP_DEG) as usize + 1;
@@ -499,7 +512,7 @@ impl MagneticGrids {
     }
 
     /// Point `index` of the grids (see [`MagneticGrids::points`]), evaluated on first use.
-    fn point(&self, index: usize) -> &Result<Vector3<f64>, EnvError> {
+    fn point(&self, index: usize) -> &Result<Vector3<f64>, Box<EnvError>> {
         self.points[index].get_or_build(|| self.evaluated_point(index))
     }
 
@@ -508,7 +521,7 @@ impl MagneticGrids {
         self.points[index].build_unclaimed(|| self.evaluated_point(index));
     }
 
-    fn evaluated_point(&self, index: usize) -> Result<Vector3<f64>, EnvError> {
+    fn evaluated_point(&self, index: usize) -> Result<Vector3<f64>, Box<EnvError>> {
         let per_grid = GRID_LATITUDES * GRID_LONGITUDES;
         let grid = index / per_grid;
         let (i, j) = (
@@ -519,7 +532,7 @@ impl MagneticGrids {
             .epoch
             .plus_seconds((grid as f64 + 0.5) * GRID_BLOCK_DAYS * DAY_S);
         let position = Geodetic::from_itrf(&self.node(i, j));
-        let b_ned = magnetic::field_ned_t_on_date(&date, &position)?;
+        let b_ned = magnetic::field_ned_t_on_date(&date, &position).map_err(Box::new)?;
         Ok(position.ned_to_itrf() * b_ned)
     }
 
@@ -568,7 +581,7 @@ impl MagneticGrids {
         for (index, weight) in self.stencil(t_s, r_itrf_m)? {
             match self.point(index) {
                 Ok(b) => b_itrf += b * weight,
-                Err(e) => return Some(Err(e.clone())),
+                Err(e) => return Some(Err((**e).clone())),
             }
         }
         // The dipole's r⁻³.
