@@ -44,6 +44,8 @@ enum Command {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    // The models' first-use costs, paid on another core while this one parses.
+    std::thread::spawn(sail_env::warm_up);
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Env(args) => env_cmd::run(&args),

@@ -50,6 +50,26 @@ pub use time::Epoch;
 
 use nalgebra::{Matrix3, Vector3};
 
+/// Decodes the embedded tables and runs each model once at a fixed time and place,
+/// discarding the answers, so that a second thread can pay their first-use costs
+/// (decoding, page faults: about 0.2 ms) while the main thread parses its command line
+/// and scenario. The models keep no state but those constant tables, so no result depends
+/// on whether or when this ran.
+pub fn warm_up() {
+    let epoch = Epoch::from_mjd_utc(60_500.0);
+    let position = Geodetic::from_degrees(0.0, 0.0, 700e3);
+    let _ = cip::abridged();
+    let _ = EarthGravity::default().acceleration_itrf(&position.to_itrf());
+    if let Ok(space_weather) = SpaceWeather::historical(&epoch) {
+        let _ = atmosphere::density_and_log_gradient(&epoch, &position, &space_weather);
+    }
+    let _ = magnetic::field_ned_t_on_date(&epoch, &position);
+    let _ = (
+        ephemeris::sun_position_gcrf(&epoch),
+        ephemeris::moon_position_gcrf(&epoch),
+    );
+}
+
 /// Where a query is, in any of the three ways the CLI accepts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Position {
