@@ -25,7 +25,7 @@ const fn at(n: usize, m: usize) -> usize {
     n * (n + 1) / 2 + m
 }
 
-/// The presets' degree, compiled with its loops unrolled.
+/// The presets' degree and order, compiled with its loops unrolled.
 const PRESET_DEGREE: usize = crate::gravity::DEFAULT_GRAVITY_DEGREE;
 /// Triangles of V and W to n = 15 (fields of degree up to 14).
 const SHORT: usize = at(16, 0);
@@ -108,7 +108,7 @@ pub(crate) fn acceleration_itrf(
     r_itrf_m: &Vector3<f64>,
 ) -> Vector3<f64> {
     let h = harmonics(degree);
-    if degree == PRESET_DEGREE {
+    if degree == PRESET_DEGREE && order == PRESET_DEGREE {
         with_fma_if_any::<PRESET_DEGREE, { at(PRESET_DEGREE + 2, 0) }>(h, degree, order, r_itrf_m)
     } else if at(degree + 2, 0) <= SHORT {
         with_fma_if_any::<0, SHORT>(h, degree, order, r_itrf_m)
@@ -145,7 +145,8 @@ unsafe fn field_with_fma<const D: usize, const T: usize>(
 
 /// Eqs. 3.29–3.33 in satkit's order of operations, with V and W in triangles of `T`
 /// entries (degrees to `degree` + 1, orders to `order` + 1: all that Eq. 3.33 reads), at
-/// degree `D` if not 0 (for the compiler to unroll the loops), else `degree`.
+/// degree and order `D` if not 0 (for the compiler to unroll the loops), else `degree` and
+/// `order`.
 #[inline(always)]
 fn field<const D: usize, const T: usize>(
     h: &Harmonics,
@@ -153,8 +154,12 @@ fn field<const D: usize, const T: usize>(
     order: usize,
     r: &Vector3<f64>,
 ) -> Vector3<f64> {
-    let degree = if D == 0 { degree } else { D };
-    let order = order.min(degree);
+    // D ≠ 0 only for the presets' degree and order.
+    let (degree, order) = if D == 0 {
+        (degree, order.min(degree))
+    } else {
+        (D, D)
+    };
     let rsq = (r.x * r.x + r.y * r.y) + r.z * r.z;
     let scale = h.radius_m / rsq;
     let (x, y, z) = (r.x * scale, r.y * scale, r.z * scale);
@@ -174,31 +179,37 @@ fn field<const D: usize, const T: usize>(
         if m > degree {
             continue;
         }
-        let d = h.divisor[at(m + 1, m)] * z;
+        // Entry (n, m) follows (n − 1, m) by n.
+        let mut i = at(m + 1, m);
+        let d = h.divisor[i] * z;
         let (mut v1, mut w1) = (d * v_diagonal, d * w_diagonal);
         let (mut v2, mut w2) = (v_diagonal, w_diagonal);
-        (v[at(m + 1, m)], w[at(m + 1, m)]) = (v1, w1);
+        (v[i], w[i]) = (v1, w1);
         for n in m + 2..=degree + 1 {
-            let d = h.divisor[at(n, m)] * z;
-            let d2 = h.divisor2[at(n, m)] * rho;
+            i += n;
+            let (d, d2) = (h.divisor[i] * z, h.divisor2[i] * rho);
             let (v0, w0) = (d.mul_add(v1, -(d2 * v2)), d.mul_add(w1, -(d2 * w2)));
-            (v[at(n, m)], w[at(n, m)]) = (v0, w0);
+            (v[i], w[i]) = (v0, w0);
             (v2, w2, v1, w1) = (v1, w1, v0, w0);
         }
     }
-    // Eq. 3.33: the zonal terms, then the others order by order.
+    // Eq. 3.33: the zonal terms, then the others order by order; `nm` is (n, m) and `up`
+    // is (n + 1, m).
     let (mut ax, mut ay, mut az) = (0.0, 0.0, 0.0);
+    let (mut nm, mut up) = (at(0, 0), at(1, 0));
     for n in 0..=degree {
-        let c = h.cosine[at(n, 0)];
-        ax -= c * v[at(n + 1, 1)];
-        ay -= c * w[at(n + 1, 1)];
-        az -= (n + 1) as f64 * c * v[at(n + 1, 0)];
+        let c = h.cosine[nm];
+        ax -= c * v[up + 1];
+        ay -= c * w[up + 1];
+        az -= (n + 1) as f64 * c * v[up];
+        (nm, up) = (nm + n + 1, up + n + 2);
     }
     for m in 1..=order {
+        let (mut nm, mut up) = (at(m, m), at(m + 1, m));
         for n in m..=degree {
-            let (c, s) = (h.cosine[at(n, m)], h.sine[at(n, m)]);
+            let (c, s) = (h.cosine[nm], h.sine[nm]);
             let f = (n - m + 2) as f64 * (n - m + 1) as f64;
-            let (low, mid, high) = (at(n + 1, m - 1), at(n + 1, m), at(n + 1, m + 1));
+            let (low, high) = (up - 1, up + 1);
             ax += 0.5
                 * f.mul_add(
                     c.mul_add(v[low], s * w[low]),
@@ -209,7 +220,8 @@ fn field<const D: usize, const T: usize>(
                     (-c).mul_add(w[low], s * v[low]),
                     (-c).mul_add(w[high], s * v[high]),
                 );
-            az -= (n - m + 1) as f64 * c.mul_add(v[mid], s * w[mid]);
+            az -= (n - m + 1) as f64 * c.mul_add(v[up], s * w[up]);
+            (nm, up) = (nm + n + 1, up + n + 2);
         }
     }
     let gm = h.gm_m3_s2;
