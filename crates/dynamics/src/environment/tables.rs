@@ -171,12 +171,12 @@ impl EnvironmentTables {
         epoch == Some(self.epoch) && span_s <= self.span_s && self.key == FieldKey::of(scenario)
     }
 
-    /// Builds the Sun and Moon nodes, density rows and field grid points that a run on the nominal orbit
-    /// looks up, in the order it looks them up (every minute of its span), until done or
-    /// `stop` is set: what a second thread does while a single run goes. Entries a run
-    /// has claimed are left to it, so each is built once; the entries of one time are
-    /// taken in the order opposite to the run's, so that from the first node on the two
-    /// threads build different ones.
+    /// Builds the Sun and Moon nodes, density rows and field grid points that a run on the
+    /// nominal orbit looks up, in the order it looks them up (every minute of its span),
+    /// until done or `stop` is set: what a second thread does while a single run goes.
+    /// Entries a run has claimed are left to it, so each is built once; the entries of one
+    /// time are taken in the order opposite to the run's, so that from the first node on
+    /// the two threads build different ones.
     pub fn prepare(&self, stop: &AtomicBool) {
         let steps = (self.span_s / PREPARE_STEP_S).ceil() as usize;
         for k in 0..=steps {
