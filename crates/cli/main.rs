@@ -44,8 +44,11 @@ enum Command {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    // The models' first-use costs, paid on another core while this one parses.
-    std::thread::spawn(sail_env::warm_up);
+    // The models' first-use costs, paid on another core while this one parses (if the
+    // system grants no thread, the first use pays them as before).
+    let _ = std::thread::Builder::new()
+        .name("warm-up".into())
+        .spawn(sail_env::warm_up);
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Env(args) => env_cmd::run(&args),

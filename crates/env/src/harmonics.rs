@@ -10,7 +10,7 @@
 //! operation for operation, fused multiply-adds where it fuses them (on a CPU without FMA
 //! they are computed, correctly rounded, by `f64::mul_add`: the same numbers), and
 //! `tests/embedded_tables.rs` checks the result against satkit's bit for bit at every
-//! degree.
+//! degree 2–70, at orders 0, 1, half the degree and the degree, on points at three radii.
 
 use crate::gravity::MAX_GRAVITY_DEGREE;
 use nalgebra::Vector3;
@@ -39,7 +39,7 @@ struct Harmonics {
     radius_m: f64,
     cosine: Vec<f64>,
     sine: Vec<f64>,
-    /// (2n − 1)/(n − m), and 2m − 1 on the diagonal.
+    /// (2n − 1)/(n − m), and 2m − 1 on the diagonal (0 at (0, 0), never read).
     divisor: Vec<f64>,
     /// (n + m − 1)/(n − m) for n ≥ m + 2, else 0.
     divisor2: Vec<f64>,

@@ -111,6 +111,10 @@ fn the_egm2008_file_is_satkits_parse_of_its_gfc() {
         StoredGravity::from_bytes(&stored.to_bytes()).as_ref(),
         Some(&stored)
     );
+    assert_eq!(
+        parsed.tide_system,
+        satkit::earthgravity::TideSystem::TideFree
+    );
     assert_eq!(parsed.gravity_constant, sail_env::gravity::GM_EARTH_M3_S2);
     assert_eq!(parsed.radius, sail_env::gravity::EGM2008_RADIUS_M);
 

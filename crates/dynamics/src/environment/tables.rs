@@ -89,7 +89,8 @@ impl<T> Entry<T> {
 
     /// Builds the value unless some thread has claimed it.
     fn build_unclaimed(&self, build: impl FnOnce() -> T) {
-        if !self.claimed.swap(true, Ordering::Relaxed) {
+        // Read first: an entry passed again is not written again (the run reads its line).
+        if !self.claimed.load(Ordering::Relaxed) && !self.claimed.swap(true, Ordering::Relaxed) {
             self.value.get_or_init(build);
         }
     }
@@ -118,8 +119,8 @@ impl FieldKey {
 }
 
 /// The tables for one epoch, span and orbit. Runs of one study that start at the same
-/// epoch share them; each density row and field point is built when a run first needs it
-/// (or ahead of it, by [`EnvironmentTables::prepare`]).
+/// epoch share them; each precession and Sun/Moon node, density row and field point is
+/// built when a run first needs it (or ahead of it, by [`EnvironmentTables::prepare`]).
 pub struct EnvironmentTables {
     pub(super) epoch: Epoch,
     span_s: f64,
