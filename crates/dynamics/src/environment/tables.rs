@@ -186,8 +186,10 @@ impl EnvironmentTables {
             for node in (first..first + 4).rev() {
                 self.ephemeris[node].build_unclaimed(|| self.ephemeris_node(node));
             }
-            let r_gcrf_m = self.density.nominal_position(t_s);
-            let rows = self.density.rows_around(t_s, &r_gcrf_m);
+            let plane = self.density.plane(t_s);
+            let u = self.density.nominal_latitude_argument(t_s);
+            let r_gcrf_m = self.density.on_circle(&plane, u);
+            let rows = self.density.rows_around(t_s, &r_gcrf_m, &plane.1);
             for index in rows.into_iter().flat_map(|(rows, _)| rows).rev() {
                 if stop.load(Ordering::Relaxed) {
                     return;
@@ -323,12 +325,16 @@ impl DensityTable {
         )
     }
 
-    /// Where the nominal orbit puts the spacecraft at `t_s`, GCRF, m.
-    fn nominal_position(&self, t_s: f64) -> Vector3<f64> {
-        let (node, normal) = self.plane(t_s);
-        let (sin_u, cos_u) =
-            (self.latitude_argument0_rad + self.latitude_argument_rate_rad_s * t_s).sin_cos();
-        (node * cos_u + normal.cross(&node) * sin_u) * self.radius_m
+    /// The point at argument of latitude `u` (rad) on the nominal circle of node and
+    /// normal `plane` ([`DensityTable::plane`]), GCRF, m.
+    fn on_circle(&self, (node, normal): &(Vector3<f64>, Vector3<f64>), u: f64) -> Vector3<f64> {
+        let (sin_u, cos_u) = u.sin_cos();
+        (node * cos_u + normal.cross(node) * sin_u) * self.radius_m
+    }
+
+    /// Where the nominal orbit puts the spacecraft at `t_s`: its argument of latitude, rad.
+    fn nominal_latitude_argument(&self, t_s: f64) -> f64 {
+        self.latitude_argument0_rad + self.latitude_argument_rate_rad_s * t_s
     }
 
     /// Row `index` (day `index / 13`, 2-hour step `index % 13` of it), built on first use:
@@ -370,13 +376,12 @@ impl DensityTable {
         precession: &PrecessionNutationTable,
     ) -> DensityRow {
         let epoch = self.epoch.plus_seconds(t_s);
-        let (node, normal) = self.plane(t_s);
+        let plane = self.plane(t_s);
         let m = precession.gcrf_to_itrf_at(t_s);
         let mut log_density = [0.0; LATITUDE_ARGUMENT_NODES];
         let mut log_gradient = [0.0; LATITUDE_ARGUMENT_NODES];
         for (j, (ln_rho, gradient)) in log_density.iter_mut().zip(&mut log_gradient).enumerate() {
-            let (sin_u, cos_u) = (TAU * j as f64 / LATITUDE_ARGUMENT_NODES as f64).sin_cos();
-            let r = (node * cos_u + normal.cross(&node) * sin_u) * self.radius_m;
+            let r = self.on_circle(&plane, TAU * j as f64 / LATITUDE_ARGUMENT_NODES as f64);
             let position = Geodetic::from_itrf(&(m * r));
             let (rho, d_ln_rho) =
                 atmosphere::density_and_log_gradient(&epoch, &position, space_weather);
@@ -387,11 +392,16 @@ impl DensityTable {
 
     /// The four rows that serve `t_s` and `r_gcrf_m` (those of its UTC day around the
     /// time, the middle interval where there is one) and the time in row steps from the
-    /// first, or `None` beyond the table's reach.
-    fn rows_around(&self, t_s: f64, r_gcrf_m: &Vector3<f64>) -> Option<([usize; 4], f64)> {
-        let (_, normal) = self.plane(t_s);
+    /// first, or `None` beyond the table's reach; `normal` is the plane's at `t_s`
+    /// ([`DensityTable::plane`]).
+    fn rows_around(
+        &self,
+        t_s: f64,
+        r_gcrf_m: &Vector3<f64>,
+        normal: &Vector3<f64>,
+    ) -> Option<([usize; 4], f64)> {
         let dh = r_gcrf_m.norm() - self.radius_m;
-        if r_gcrf_m.dot(&normal).abs() > FIELD_TABLE_REACH_M || dh.abs() > FIELD_TABLE_REACH_M {
+        if r_gcrf_m.dot(normal).abs() > FIELD_TABLE_REACH_M || dh.abs() > FIELD_TABLE_REACH_M {
             return None;
         }
         let since_day = t_s - self.day_start_s;
@@ -412,8 +422,8 @@ impl DensityTable {
         r_gcrf_m: &Vector3<f64>,
         precession: &PrecessionNutationTable,
     ) -> Option<Result<f64, EnvError>> {
-        let (rows, x) = self.rows_around(t_s, r_gcrf_m)?;
         let (node, normal) = self.plane(t_s);
+        let (rows, x) = self.rows_around(t_s, r_gcrf_m, &normal)?;
         let dh = r_gcrf_m.norm() - self.radius_m;
         let basis = fourier_basis(
             r_gcrf_m
