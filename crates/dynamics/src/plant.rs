@@ -298,7 +298,12 @@ impl<'a> Plant<'a> {
         let to_sun = cond.sun_gcrf_m - r;
         let sun_distance = to_sun.norm();
         let sun_dir_body = c * (to_sun / sun_distance);
-        let shadow = ShadowFraction::new(&r, &cond.sun_gcrf_m, &cond.moon_gcrf_m).total();
+        let shadow = if cond.moon_may_shade {
+            ShadowFraction::new(&r, &cond.sun_gcrf_m, &cond.moon_gcrf_m)
+        } else {
+            ShadowFraction::earth_only(&r, &cond.sun_gcrf_m)
+        }
+        .total();
         let pressure = self.solar_pressure_pa(sun_distance);
         let sail = &self.s.sail;
         let f_srp = forces::srp_force(

@@ -17,6 +17,7 @@ pub const MOON_RADIUS_M: f64 = 1_737_400.0;
 /// Montenbruck & Gill, *Satellite Orbits* §3.4.2: with `a` and `b` the apparent radii of
 /// the Sun and the body and `c` their apparent separation, the hidden part is the area
 /// where two disks of radii `a` and `b`, `c` apart, overlap.
+#[inline]
 pub fn visible_fraction(
     r_sat_m: &Vector3<f64>,
     r_sun_m: &Vector3<f64>,
@@ -77,6 +78,7 @@ pub struct ShadowFraction {
 
 impl ShadowFraction {
     /// Both fractions for a satellite, Sun and Moon in one geocentric frame (metres).
+    #[inline]
     pub fn new(r_sat_m: &Vector3<f64>, r_sun_m: &Vector3<f64>, r_moon_m: &Vector3<f64>) -> Self {
         Self {
             earth: visible_fraction(r_sat_m, r_sun_m, &Vector3::zeros(), EARTH_SHADOW_RADIUS_M),
@@ -84,8 +86,93 @@ impl ShadowFraction {
         }
     }
 
+    /// The Earth's fraction, with the Moon's 1: for a satellite that
+    /// [`moon_cannot_shade`] puts out of the Moon's reach.
+    #[inline]
+    pub fn earth_only(r_sat_m: &Vector3<f64>, r_sun_m: &Vector3<f64>) -> Self {
+        Self {
+            earth: visible_fraction(r_sat_m, r_sun_m, &Vector3::zeros(), EARTH_SHADOW_RADIUS_M),
+            moon: 1.0,
+        }
+    }
+
     /// The combined fraction: the Earth's times the Moon's.
+    #[inline]
     pub fn total(&self) -> f64 {
         self.earth * self.moon
+    }
+}
+
+/// Whether the Moon cannot hide any of the Sun from anywhere within `radius_m` of the
+/// Earth's centre (Sun and Moon geocentric, m): their geocentric separation exceeds the
+/// largest apparent radii of the two disks, plus the largest parallax of each (seen from
+/// up to `radius_m` off the centre, a body at distance d moves by at most asin(radius/d)),
+/// plus `margin_rad`. [`visible_fraction`] then says 1 for the Moon, so a caller that
+/// knows this for a stretch of orbit can skip it ([`ShadowFraction::earth_only`]).
+///
+/// Decided without inverse functions, on the safe side: asin x ≤ x/√(1 − x²), and the
+/// separation exceeds a sum T when its cosine is below 1 − T²/2 (≤ cos T).
+pub fn moon_cannot_shade(
+    r_sun_m: &Vector3<f64>,
+    r_moon_m: &Vector3<f64>,
+    radius_m: f64,
+    margin_rad: f64,
+) -> bool {
+    let (sun, moon) = (r_sun_m.norm(), r_moon_m.norm());
+    if radius_m >= 0.5 * moon {
+        return false;
+    }
+    let asin_bound = |x: f64| x / (1.0 - x * x).sqrt();
+    let reach_rad = asin_bound(radius_m / moon)
+        + asin_bound(radius_m / sun)
+        + asin_bound(SUN_RADIUS_M / (sun - radius_m))
+        + asin_bound(MOON_RADIUS_M / (moon - radius_m))
+        + margin_rad;
+    reach_rad < 1.0 && r_sun_m.dot(r_moon_m) < (1.0 - 0.5 * reach_rad * reach_rad) * sun * moon
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Where `moon_cannot_shade` says so, the Moon shades nothing from anywhere in reach
+    /// (`visible_fraction` says 1 at 14,000 points of the ball); it says so from the
+    /// separation the geometry allows (0.0294 rad here) on, and not at an eclipse.
+    #[test]
+    fn moon_cannot_shade_is_never_wrong() {
+        let sun = Vector3::new(1.496e11, 0.0, 0.0);
+        let moon_distance = 3.63e8; // perigee: the largest disk and parallax
+        let reach_m = 7.2e6;
+        let mut cleared = 0;
+        for k in 0..=200 {
+            let separation = k as f64 * 1e-3; // 0 to 0.2 rad (11.5°)
+            let moon = Vector3::new(separation.cos(), separation.sin(), 0.0) * moon_distance;
+            if !moon_cannot_shade(&sun, &moon, reach_m, 0.0) {
+                continue;
+            }
+            cleared += 1;
+            for j in 0..2_000 {
+                let (u, v) = (j as f64 * 0.7311, j as f64 * 1.917);
+                let sat = Vector3::new(u.cos() * v.sin(), u.sin() * v.sin(), v.cos())
+                    * (reach_m * (j % 7 + 1) as f64 / 7.0);
+                let moon_fraction = visible_fraction(&sat, &sun, &moon, MOON_RADIUS_M);
+                assert_eq!(
+                    moon_fraction, 1.0,
+                    "separation {separation}, satellite {sat}"
+                );
+            }
+        }
+        // By hand: disks asin(6.96e8 / (1.496e11 − 7.2e6)) + asin(1.7374e6 / (3.63e8 −
+        // 7.2e6)) = 0.009535, parallaxes asin(7.2e6 / 3.63e8) + asin(7.2e6 / 1.496e11) =
+        // 0.019890: 0.029425 rad, so separations 0.030 to 0.200 are cleared (171).
+        assert_eq!(cleared, 171);
+        let eclipse = Vector3::new(1.0, 0.0, 0.0) * moon_distance;
+        assert!(!moon_cannot_shade(&sun, &eclipse, reach_m, 0.01));
+        // From just inside the reach, at the separation where clearance begins, the Moon
+        // does shade part of the disk: the bound is not loose by much.
+        let separation = 0.0294_f64 - 0.0005;
+        let moon = Vector3::new(separation.cos(), separation.sin(), 0.0) * moon_distance;
+        let sat = Vector3::new(-separation.sin(), separation.cos(), 0.0) * reach_m;
+        assert!(visible_fraction(&sat, &sun, &moon, MOON_RADIUS_M) < 1.0);
     }
 }

@@ -28,7 +28,8 @@ use crate::scenario::{Fidelity, Scenario, SpaceWeatherSource};
 use nalgebra::{Matrix3, Vector3};
 use sail_env::frames::{self, EARTH_ROTATION_RATE_RAD_S};
 use sail_env::{
-    atmosphere, ephemeris, gravity, magnetic, EarthGravity, EnvError, Epoch, Geodetic, SpaceWeather,
+    atmosphere, ephemeris, gravity, magnetic, shadow, EarthGravity, EnvError, Epoch, Geodetic,
+    SpaceWeather,
 };
 use std::sync::Arc;
 
@@ -46,6 +47,8 @@ pub struct Conditions {
     pub density_kg_m3: f64,
     /// Magnetic field, GCRF, T (zero when the field is off).
     pub b_gcrf_t: Vector3<f64>,
+    /// Whether the Moon may hide part of the Sun (false: the shadow is the Earth's alone).
+    pub moon_may_shade: bool,
 }
 
 /// The slow quantities at one node.
@@ -80,6 +83,10 @@ impl SlowNode {
         }
     }
 }
+
+/// The margin by which the Moon must clear the Sun's disk at a segment's nodes for the
+/// segment to skip the Moon's shadow, rad.
+const MOON_SHADE_MARGIN_RAD: f64 = 0.01;
 
 /// Lagrange weights at `x` of nodes at x = −2, −1, 0, 1 (the last `count` of them):
 /// the line through the last two, the quadratic through three, the cubic through four.
@@ -119,6 +126,11 @@ struct SlowSegment {
     /// Whether the nodes in use fall on two UTC days (and density must not be
     /// interpolated across the midnight between them).
     nodes_span_midnight: bool,
+    /// Whether the Moon is out of reach of the Sun's disk at the segment's end node, and
+    /// at both its nodes (so anywhere inside it: the Sun and Moon drift apart by 3e-4 rad
+    /// in a 120 s segment, well inside [`MOON_SHADE_MARGIN_RAD`]).
+    moon_clear_at_end: bool,
+    moon_clear: bool,
 }
 
 impl SlowSegment {
@@ -128,6 +140,8 @@ impl SlowSegment {
             count: 0,
             density_day_start_s,
             nodes_span_midnight: false,
+            moon_clear_at_end: false,
+            moon_clear: false,
         }
     }
 
@@ -398,6 +412,19 @@ impl EnvironmentModel {
             gravity::GM_EARTH_M3_S2,
         );
         let end = self.slow_node(t_s + self.slow_update_s, &r_end)?;
+        // Up to 10 % above the spacecraft's radius at the nodes (a 700 km margin).
+        let reach_m = 1.1 * r_gcrf_m.norm().max(r_end.norm());
+        let clear = |n: &SlowNode| {
+            shadow::moon_cannot_shade(
+                &n.sun_gcrf_m,
+                &n.moon_gcrf_m,
+                reach_m,
+                MOON_SHADE_MARGIN_RAD,
+            )
+        };
+        let clear_at_start = start.as_ref().map_or(self.slow.moon_clear_at_end, clear);
+        self.slow.moon_clear_at_end = clear(&end);
+        self.slow.moon_clear = clear_at_start && self.slow.moon_clear_at_end;
         self.slow.advance(start, end);
         Ok(())
     }
@@ -410,9 +437,9 @@ impl EnvironmentModel {
 
     /// Everything the equations of motion need at `t_s` and `r_gcrf_m`.
     pub fn conditions(&self, t_s: f64, r_gcrf_m: &Vector3<f64>) -> Result<Conditions, EnvError> {
-        let n = match &self.tables {
-            None => self.exact_node(t_s, r_gcrf_m)?,
-            Some(_) => self.slow.at(t_s),
+        let (n, moon_may_shade) = match &self.tables {
+            None => (self.exact_node(t_s, r_gcrf_m)?, true),
+            Some(_) => (self.slow.at(t_s), !self.slow.moon_clear),
         };
         Ok(Conditions {
             pole_gcrf: n.pole_gcrf,
@@ -422,6 +449,7 @@ impl EnvironmentModel {
             moon_gcrf_m: n.moon_gcrf_m,
             density_kg_m3: n.density_kg_m3,
             b_gcrf_t: n.b_gcrf_t,
+            moon_may_shade,
         })
     }
 }
