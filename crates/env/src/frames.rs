@@ -227,6 +227,7 @@ impl PrecessionNutationTable {
     }
 
     /// `Q` at `seconds` after the table start (clamped to the tabulated span).
+    #[inline]
     pub fn cirs_to_gcrf_at(&self, seconds: f64) -> Matrix3<f64> {
         // Node i of `nodes` is at (i − 1)·step; the span is nodes 1 ..= n − 2.
         let n = self.nodes.len();
@@ -238,6 +239,7 @@ impl PrecessionNutationTable {
     }
 
     /// The GCRF → ITRF rotation at `seconds` after the table start.
+    #[inline]
     pub fn gcrf_to_itrf_at(&self, seconds: f64) -> Matrix3<f64> {
         // ERA is linear in UT1 (Eq. 5.15), so without a leap second it advances from its
         // start value at the rate of Eq. 5.15 and no calendar arithmetic is needed.

@@ -73,6 +73,7 @@ impl EarthGravity {
 /// Point mass plus J2 (J2 = −√5·C̄20 of EGM2008) in ITRF, m/s²: the part of the field
 /// that changes fastest along an orbit, cheap enough to evaluate at every stage while
 /// the higher harmonics are held (see the simulator's `fast` fidelity).
+#[inline]
 pub fn point_mass_j2_acceleration_itrf(r_itrf_m: &Vector3<f64>) -> Vector3<f64> {
     let j2 = -(5.0_f64).sqrt() * EGM2008_C20;
     let r2 = r_itrf_m.norm_squared();
@@ -91,6 +92,7 @@ pub fn point_mass_j2_acceleration_itrf(r_itrf_m: &Vector3<f64>) -> Vector3<f64> 
 /// the same field as [`point_mass_j2_acceleration_itrf`], which depends on the ITRF
 /// position only through its component along the pole, so no rotation about the pole
 /// (the Earth rotation angle) is needed.
+#[inline]
 pub fn point_mass_j2_acceleration_gcrf(
     r_gcrf_m: &Vector3<f64>,
     pole_gcrf: &Vector3<f64>,
@@ -205,6 +207,7 @@ pub fn third_body_acceleration(
 }
 
 /// Sun plus Moon point-mass acceleration in GCRF, m/s².
+#[inline]
 pub fn sun_moon_acceleration(
     r_sat_gcrf_m: &Vector3<f64>,
     sun_gcrf_m: &Vector3<f64>,
