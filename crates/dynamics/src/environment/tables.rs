@@ -276,7 +276,8 @@ pub(super) struct DensityTable {
     space_weather: SpaceWeatherSource,
     /// Seconds from the epoch back to the start of its UTC day (≤ 0).
     day_start_s: f64,
-    inclination_rad: f64,
+    /// (sin i, cos i) of the nominal inclination.
+    sin_cos_inclination: (f64, f64),
     raan0_rad: f64,
     raan_rate_rad_s: f64,
     /// The nominal argument of latitude at the epoch, rad, and its secular rate (two-body
@@ -303,7 +304,7 @@ impl DensityTable {
             radius_m: a,
             space_weather: s.environment.space_weather.clone(),
             day_start_s,
-            inclination_rad: i,
+            sin_cos_inclination: i.sin_cos(),
             raan0_rad: s.orbit.raan_deg.to_radians(),
             raan_rate_rad_s: -1.5 * n * j2 * ratio * ratio * i.cos(),
             latitude_argument0_rad: (s.orbit.arg_periapsis_deg + s.orbit.true_anomaly_deg)
@@ -318,7 +319,7 @@ impl DensityTable {
     /// The nominal orbit's node vector and plane normal at `t_s`, GCRF.
     fn plane(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
         let (sin_o, cos_o) = (self.raan0_rad + self.raan_rate_rad_s * t_s).sin_cos();
-        let (sin_i, cos_i) = self.inclination_rad.sin_cos();
+        let (sin_i, cos_i) = self.sin_cos_inclination;
         (
             Vector3::new(cos_o, sin_o, 0.0),
             Vector3::new(sin_i * sin_o, -sin_i * cos_o, cos_i),
