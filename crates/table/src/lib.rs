@@ -15,6 +15,7 @@
 //! ```
 
 use polars::prelude::*;
+use std::io::Write;
 use std::path::Path;
 
 /// Why a table could not be written or read.
@@ -176,9 +177,13 @@ pub fn write_parquet(path: &Path, table: &Table) -> Result<(), TableError> {
         source,
     };
     let file = std::fs::File::create(&temporary).map_err(io_error)?;
-    let written = ParquetWriter::new(&file)
+    // Buffered: Polars writes the footer a few bytes at a time (a system call each,
+    // about 4 % of a study's time unbuffered).
+    let mut buffered = std::io::BufWriter::new(file);
+    let written = ParquetWriter::new(&mut buffered)
         .finish(&mut frame)
-        .map_err(polars_error);
+        .map_err(polars_error)
+        .and_then(|_| buffered.flush().map_err(io_error));
     // No fsync: the rename is what keeps a killed writer from leaving half a file, and a
     // sync per part would cost more than the part (about a millisecond each).
     if let Err(e) = written {
