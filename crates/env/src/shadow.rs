@@ -81,8 +81,8 @@ impl ShadowFraction {
     #[inline]
     pub fn new(r_sat_m: &Vector3<f64>, r_sun_m: &Vector3<f64>, r_moon_m: &Vector3<f64>) -> Self {
         Self {
-            earth: visible_fraction(r_sat_m, r_sun_m, &Vector3::zeros(), EARTH_SHADOW_RADIUS_M),
             moon: visible_fraction(r_sat_m, r_sun_m, r_moon_m, MOON_RADIUS_M),
+            ..Self::earth_only(r_sat_m, r_sun_m)
         }
     }
 
@@ -136,26 +136,29 @@ mod tests {
     use super::*;
 
     /// Where `moon_cannot_shade` says so, the Moon shades nothing from anywhere in reach
-    /// (`visible_fraction` says 1 at 14,000 points of the ball); it says so from the
-    /// separation the geometry allows (0.0294 rad here) on, and not at an eclipse.
+    /// (`visible_fraction` says 1 at 2,000 points on 7 shells of the ball, at every
+    /// separation cleared); it says so from the separation the geometry allows on (to
+    /// 2e-5 rad), not before, and not at an eclipse.
     #[test]
     fn moon_cannot_shade_is_never_wrong() {
         let sun = Vector3::new(1.496e11, 0.0, 0.0);
         let moon_distance = 3.63e8; // perigee: the largest disk and parallax
         let reach_m = 7.2e6;
-        let mut cleared = 0;
-        for k in 0..=200 {
-            let separation = k as f64 * 1e-3; // 0 to 0.2 rad (11.5°)
-            let moon = Vector3::new(separation.cos(), separation.sin(), 0.0) * moon_distance;
-            if !moon_cannot_shade(&sun, &moon, reach_m, 0.0) {
-                continue;
-            }
-            cleared += 1;
+        let moon_at =
+            |separation: f64| Vector3::new(separation.cos(), separation.sin(), 0.0) * moon_distance;
+        let cleared = |separations: &mut dyn Iterator<Item = f64>| -> Vec<f64> {
+            separations
+                .filter(|&separation| moon_cannot_shade(&sun, &moon_at(separation), reach_m, 0.0))
+                .collect()
+        };
+        let coarse = cleared(&mut (0..=200).map(|k| k as f64 * 1e-3));
+        for &separation in &coarse {
             for j in 0..2_000 {
                 let (u, v) = (j as f64 * 0.7311, j as f64 * 1.917);
                 let sat = Vector3::new(u.cos() * v.sin(), u.sin() * v.sin(), v.cos())
                     * (reach_m * (j % 7 + 1) as f64 / 7.0);
-                let moon_fraction = visible_fraction(&sat, &sun, &moon, MOON_RADIUS_M);
+                let moon_fraction =
+                    visible_fraction(&sat, &sun, &moon_at(separation), MOON_RADIUS_M);
                 assert_eq!(
                     moon_fraction, 1.0,
                     "separation {separation}, satellite {sat}"
@@ -163,16 +166,31 @@ mod tests {
             }
         }
         // By hand: disks asin(6.96e8 / (1.496e11 − 7.2e6)) + asin(1.7374e6 / (3.63e8 −
-        // 7.2e6)) = 0.009535, parallaxes asin(7.2e6 / 3.63e8) + asin(7.2e6 / 1.496e11) =
-        // 0.019890: 0.029425 rad, so separations 0.030 to 0.200 are cleared (171).
-        assert_eq!(cleared, 171);
-        let eclipse = Vector3::new(1.0, 0.0, 0.0) * moon_distance;
-        assert!(!moon_cannot_shade(&sun, &eclipse, reach_m, 0.01));
-        // From just inside the reach, at the separation where clearance begins, the Moon
-        // does shade part of the disk: the bound is not loose by much.
-        let separation = 0.0294_f64 - 0.0005;
-        let moon = Vector3::new(separation.cos(), separation.sin(), 0.0) * moon_distance;
+        // 7.2e6)) = 0.0095357, parallaxes asin(7.2e6 / 3.63e8) + asin(7.2e6 / 1.496e11) =
+        // 0.0198841: 0.0294199 rad (0.0294226 with the bound on asin), so the
+        // separations 0.030 to 0.200 are cleared, and on a 1e-5 grid the first is 0.02943.
+        assert_eq!(coarse.len(), 171);
+        let fine = cleared(&mut (0..=100).map(|k| 0.029 + k as f64 * 1e-5));
+        assert!(
+            (fine[0] - 0.02943).abs() < 5e-6,
+            "first cleared at {}",
+            fine[0]
+        );
+        // The margin adds to the reach; a reach beyond half the Moon's distance clears
+        // nothing; an eclipse is never cleared.
+        assert!(!moon_cannot_shade(&sun, &moon_at(0.035), reach_m, 0.01));
+        assert!(moon_cannot_shade(&sun, &moon_at(0.040), reach_m, 0.01));
+        assert!(!moon_cannot_shade(
+            &sun,
+            &moon_at(1.0),
+            0.5 * moon_distance,
+            0.0
+        ));
+        assert!(!moon_cannot_shade(&sun, &moon_at(0.0), reach_m, 0.0));
+        // From the edge of the reach, just below the separation where clearing begins,
+        // the Moon does shade part of the disk: the bound is not loose by much.
+        let separation: f64 = 0.0294 - 0.0005;
         let sat = Vector3::new(-separation.sin(), separation.cos(), 0.0) * reach_m;
-        assert!(visible_fraction(&sat, &sun, &moon, MOON_RADIUS_M) < 1.0);
+        assert!(visible_fraction(&sat, &sun, &moon_at(separation), MOON_RADIUS_M) < 1.0);
     }
 }

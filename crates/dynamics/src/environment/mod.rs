@@ -85,8 +85,13 @@ impl SlowNode {
 }
 
 /// The margin by which the Moon must clear the Sun's disk at a segment's nodes for the
-/// segment to skip the Moon's shadow, rad.
+/// segment to skip the Moon's shadow, rad, besides how far the two can close in on each
+/// other inside it.
 const MOON_SHADE_MARGIN_RAD: f64 = 0.01;
+
+/// A bound on how fast the geocentric Sun and Moon close in on each other, rad/s: the
+/// Moon moves at most 3.0e-6 rad/s (at perigee), the Sun 2e-7.
+const SUN_MOON_CLOSING_RATE_RAD_S: f64 = 4e-6;
 
 /// Lagrange weights at `x` of nodes at x = −2, −1, 0, 1 (the last `count` of them):
 /// the line through the last two, the quadratic through three, the cubic through four.
@@ -126,10 +131,8 @@ struct SlowSegment {
     /// Whether the nodes in use fall on two UTC days (and density must not be
     /// interpolated across the midnight between them).
     nodes_span_midnight: bool,
-    /// Whether the Moon is out of reach of the Sun's disk at the segment's end node, and
-    /// at both its nodes (so anywhere inside it: the Sun and Moon drift apart by 3e-4 rad
-    /// in a 120 s segment, well inside [`MOON_SHADE_MARGIN_RAD`]).
-    moon_clear_at_end: bool,
+    /// Whether the Moon can hide none of the Sun anywhere in the segment
+    /// ([`EnvironmentModel::moon_out_of_reach`]).
     moon_clear: bool,
 }
 
@@ -140,7 +143,6 @@ impl SlowSegment {
             count: 0,
             density_day_start_s,
             nodes_span_midnight: false,
-            moon_clear_at_end: false,
             moon_clear: false,
         }
     }
@@ -412,21 +414,31 @@ impl EnvironmentModel {
             gravity::GM_EARTH_M3_S2,
         );
         let end = self.slow_node(t_s + self.slow_update_s, &r_end)?;
-        // Up to 10 % above the spacecraft's radius at the nodes (a 700 km margin).
-        let reach_m = 1.1 * r_gcrf_m.norm().max(r_end.norm());
-        let clear = |n: &SlowNode| {
+        self.slow.advance(start, end);
+        self.slow.moon_clear = self.moon_out_of_reach(r_gcrf_m, v_gcrf_m_s);
+        Ok(())
+    }
+
+    /// Whether the Moon can hide none of the Sun anywhere in the current segment, for a
+    /// spacecraft at (r, v) at its start: out of reach at both its nodes
+    /// ([`shadow::moon_cannot_shade`]) from anywhere within 2.2 osculating semi-major axes
+    /// of the Earth's centre (no point of the orbit is beyond 2a), by a margin that covers
+    /// how far the Sun and Moon close in on each other inside the segment.
+    fn moon_out_of_reach(&self, r_gcrf_m: &Vector3<f64>, v_gcrf_m_s: &Vector3<f64>) -> bool {
+        let gm = gravity::GM_EARTH_M3_S2;
+        let semi_major_axis_m = 1.0 / (2.0 / r_gcrf_m.norm() - v_gcrf_m_s.norm_squared() / gm);
+        if semi_major_axis_m.is_nan() || semi_major_axis_m <= 0.0 {
+            return false;
+        }
+        let margin_rad = MOON_SHADE_MARGIN_RAD + SUN_MOON_CLOSING_RATE_RAD_S * self.slow_update_s;
+        [self.slow.start(), self.slow.end()].iter().all(|n| {
             shadow::moon_cannot_shade(
                 &n.sun_gcrf_m,
                 &n.moon_gcrf_m,
-                reach_m,
-                MOON_SHADE_MARGIN_RAD,
+                2.2 * semi_major_axis_m,
+                margin_rad,
             )
-        };
-        let clear_at_start = start.as_ref().map_or(self.slow.moon_clear_at_end, clear);
-        self.slow.moon_clear_at_end = clear(&end);
-        self.slow.moon_clear = clear_at_start && self.slow.moon_clear_at_end;
-        self.slow.advance(start, end);
-        Ok(())
+        })
     }
 
     /// Whether control step `step_index` starts a slow segment.
@@ -517,6 +529,58 @@ mod tests {
             field_rms < 7e-4 && field.1 < 5e-3,
             "field {field_rms:e} rms, {:e} worst",
             field.1
+        );
+    }
+
+    /// Across the solar eclipse of 2024-04-08, on the presets' orbit: wherever the fast
+    /// path leaves the Moon out of a segment (at every control step and half-way to the
+    /// next), the Moon hides none of the Sun; and the day has segments of both kinds and
+    /// steps in the Moon's penumbra, so the check is not empty.
+    #[test]
+    fn the_moon_is_left_out_only_where_it_cannot_shade() {
+        let mut s = Scenario::preset("paper-model-b").unwrap();
+        s.epoch_utc = "2024-04-08T06:00:00Z".into();
+        s.duration_days = 1.0;
+        let epoch = Epoch::from_utc_str(&s.epoch_utc).unwrap();
+        let mut env = EnvironmentModel::new(&s, epoch, None).unwrap();
+        let (mut r, mut v) = state_from_elements(&s.orbit, gravity::GM_EARTH_M3_S2);
+        let acceleration =
+            |r: &Vector3<f64>| gravity::point_mass_j2_acceleration_gcrf(r, &Vector3::z());
+        let h = s.control_period_s();
+        let (mut left_out, mut kept, mut shaded) = (0, 0, 0);
+        for k in 0..(86_400.0 / h) as usize {
+            let t = k as f64 * h;
+            if env.is_slow_node(k, h) {
+                env.advance_slow(t, &r, &v).unwrap();
+            }
+            for (dt, position) in [(0.0, r), (0.5 * h, r + v * (0.5 * h))] {
+                let c = env.conditions(t + dt, &position).unwrap();
+                let moon = shadow::visible_fraction(
+                    &position,
+                    &c.sun_gcrf_m,
+                    &c.moon_gcrf_m,
+                    shadow::MOON_RADIUS_M,
+                );
+                if c.moon_may_shade {
+                    kept += 1;
+                    shaded += usize::from(moon < 1.0);
+                } else {
+                    left_out += 1;
+                    assert_eq!(moon, 1.0, "t = {} s", t + dt);
+                }
+            }
+            // One RK4 step of point mass + J2.
+            let k1 = (v, acceleration(&r));
+            let k2 = (v + k1.1 * (h / 2.0), acceleration(&(r + k1.0 * (h / 2.0))));
+            let k3 = (v + k2.1 * (h / 2.0), acceleration(&(r + k2.0 * (h / 2.0))));
+            let k4 = (v + k3.1 * h, acceleration(&(r + k3.0 * h)));
+            r += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
+            v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+        }
+        println!("left out {left_out}, kept {kept}, in the Moon's penumbra {shaded}");
+        assert!(
+            left_out > 1_000 && kept > 100 && shaded > 0,
+            "{left_out} {kept} {shaded}"
         );
     }
 }

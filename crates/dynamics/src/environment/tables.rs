@@ -298,20 +298,20 @@ impl DensityTable {
         let ratio = gravity::EGM2008_RADIUS_M / a;
         let day_start_s = utc_day_start_s(&epoch);
         let days = ((span_s - day_start_s) / DAY_S).floor() as usize + 1;
-        let cos_i_sq = i.cos() * i.cos();
+        let (sin_i, cos_i) = i.sin_cos();
         Self {
             epoch,
             radius_m: a,
             space_weather: s.environment.space_weather.clone(),
             day_start_s,
-            sin_cos_inclination: i.sin_cos(),
+            sin_cos_inclination: (sin_i, cos_i),
             raan0_rad: s.orbit.raan_deg.to_radians(),
-            raan_rate_rad_s: -1.5 * n * j2 * ratio * ratio * i.cos(),
+            raan_rate_rad_s: -1.5 * n * j2 * ratio * ratio * cos_i,
             latitude_argument0_rad: (s.orbit.arg_periapsis_deg + s.orbit.true_anomaly_deg)
                 .to_radians(),
             // ω̇ + Ṁ of a circular orbit: n [1 + (3/4) J2 (R/a)² (8 cos² i − 2)].
             latitude_argument_rate_rad_s: n
-                * (1.0 + 0.75 * j2 * ratio * ratio * (8.0 * cos_i_sq - 2.0)),
+                * (1.0 + 0.75 * j2 * ratio * ratio * (8.0 * cos_i * cos_i - 2.0)),
             rows: (0..days * ROWS_PER_DAY).map(|_| Entry::new()).collect(),
         }
     }
