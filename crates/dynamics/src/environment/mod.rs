@@ -341,12 +341,13 @@ impl EnvironmentModel {
     /// from the tables where they reach, else from the models.
     fn slow_node(&self, t_s: f64, r_gcrf_m: &Vector3<f64>) -> Result<SlowNode, EnvError> {
         let tables = self.tables.as_ref().expect("fast fidelity has tables");
-        let m = tables.precession.gcrf_to_itrf_at(t_s);
-        let density_and_field = match tables.density_and_field(t_s, r_gcrf_m, &m) {
+        let time = tables.node_time(t_s);
+        let m = &time.gcrf_to_itrf;
+        let density_and_field = match tables.density_and_field(t_s, r_gcrf_m, &time) {
             Some(found) => found?,
-            None => self.density_and_field_at(t_s, r_gcrf_m, &m)?,
+            None => self.density_and_field_at(t_s, r_gcrf_m, m)?,
         };
-        Ok(self.node(t_s, r_gcrf_m, &m, density_and_field, tables.sun_moon(t_s)))
+        Ok(self.node(t_s, r_gcrf_m, m, density_and_field, time.sun_moon))
     }
 
     /// A node from its density and field, Sun and Moon, and the GCRF → ITRF matrix `m`

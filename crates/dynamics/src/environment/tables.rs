@@ -1,9 +1,9 @@
 //! The tables of the `fast` path (docs/model.md, section 5.2), shared by the runs of a
-//! study: precession-nutation, Sun and Moon, density on the orbit's nominal circle and
-//! the magnetic field on a sphere.
+//! study: precession-nutation, Sun and Moon, what a slow node's time alone decides,
+//! density on the orbit's nominal circle and the magnetic field on a sphere.
 
 use crate::scenario::{Scenario, SpaceWeatherSource};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use sail_env::frames::{catmull_rom_weights, PrecessionNutationTable};
 use sail_env::{atmosphere, ephemeris, gravity, magnetic, EnvError, Epoch, Geodetic, SpaceWeather};
 use std::f64::consts::{PI, TAU};
@@ -96,6 +96,17 @@ impl<T> Entry<T> {
     }
 }
 
+/// What a slow node needs that depends on its time alone, the same for every run of a
+/// study: the GCRF → ITRF rotation, the Sun and Moon, and the nominal orbit's plane.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct NodeTime {
+    pub(super) gcrf_to_itrf: Matrix3<f64>,
+    /// Geocentric Sun and Moon, GCRF, m.
+    pub(super) sun_moon: (Vector3<f64>, Vector3<f64>),
+    /// The nominal orbit's node and normal ([`DensityTable::plane`]).
+    plane: (Vector3<f64>, Vector3<f64>),
+}
+
 /// What the density and field tables depend on besides the epoch.
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct FieldKey {
@@ -129,6 +140,9 @@ pub struct EnvironmentTables {
     /// (Sun, Moon) from −1 h, hourly, each computed on first use (a week's 195 nodes
     /// took a millisecond before a run could start).
     ephemeris: Vec<Entry<(Vector3<f64>, Vector3<f64>)>>,
+    /// [`NodeTime`]s of the slow nodes `k · slow_step_s`, each computed on first use.
+    slow_step_s: f64,
+    node_times: Vec<Entry<NodeTime>>,
     pub(super) density: DensityTable,
     pub(super) magnetic: Option<MagneticGrids>,
 }
@@ -148,11 +162,15 @@ impl EnvironmentTables {
         let epoch = Epoch::from_utc_str(&scenario.epoch_utc).expect("a validated scenario");
         let count = (span_s / EPHEMERIS_STEP_S).ceil() as usize + 3;
         let key = FieldKey::of(scenario);
+        let slow_step_s = scenario.environment.slow_update_s;
+        let node_times = (span_s / slow_step_s).ceil() as usize + 2;
         Self {
             epoch,
             span_s,
             precession: PrecessionNutationTable::new(epoch, span_s, PRECESSION_STEP_S),
             ephemeris: (0..count).map(|_| Entry::new()).collect(),
+            slow_step_s,
+            node_times: (0..node_times).map(|_| Entry::new()).collect(),
             density: DensityTable::new(scenario, epoch, span_s),
             magnetic: key
                 .magnetic_field
@@ -185,6 +203,13 @@ impl EnvironmentTables {
             let (first, _) = self.ephemeris_nodes_around(t_s);
             for node in (first..first + 4).rev() {
                 self.ephemeris[node].build_unclaimed(|| self.ephemeris_node(node));
+            }
+            // The slow nodes up to a minute ahead of the next one.
+            let next_node = (t_s / self.slow_step_s).ceil() as usize;
+            let ahead = next_node..=next_node + (PREPARE_STEP_S / self.slow_step_s) as usize;
+            for index in ahead.rev().filter(|&i| i < self.node_times.len()) {
+                let at_s = index as f64 * self.slow_step_s;
+                self.node_times[index].build_unclaimed(|| self.computed_node_time(at_s));
             }
             let plane = self.density.plane(t_s);
             let u = self.density.nominal_latitude_argument(t_s);
@@ -237,15 +262,41 @@ impl EnvironmentTables {
         (sun, moon)
     }
 
+    /// The [`NodeTime`] of `t_s`: shared if `t_s` is a slow node of the tables' step
+    /// (`k · slow_step_s` exactly), else computed.
+    pub(super) fn node_time(&self, t_s: f64) -> NodeTime {
+        let index = (t_s / self.slow_step_s).round();
+        if index >= 0.0
+            && index * self.slow_step_s == t_s
+            && (index as usize) < self.node_times.len()
+        {
+            *self.node_times[index as usize].get_or_build(|| self.computed_node_time(t_s))
+        } else {
+            self.computed_node_time(t_s)
+        }
+    }
+
+    fn computed_node_time(&self, t_s: f64) -> NodeTime {
+        NodeTime {
+            gcrf_to_itrf: self.precession.gcrf_to_itrf_at(t_s),
+            sun_moon: self.sun_moon(t_s),
+            plane: self.density.plane(t_s),
+        }
+    }
+
     /// Density, kg/m³, and magnetic field, GCRF, T, at `t_s` and `r_gcrf_m`, or `None`
     /// where the position is beyond the tables' reach (the caller evaluates directly).
     pub(super) fn density_and_field(
         &self,
         t_s: f64,
         r_gcrf_m: &Vector3<f64>,
-        gcrf_to_itrf: &nalgebra::Matrix3<f64>,
+        time: &NodeTime,
     ) -> Option<Result<(f64, Vector3<f64>), EnvError>> {
-        let density = match self.density.lookup(t_s, r_gcrf_m, &self.precession)? {
+        let gcrf_to_itrf = &time.gcrf_to_itrf;
+        let density = match self
+            .density
+            .lookup(t_s, r_gcrf_m, &time.plane, &self.precession)?
+        {
             Ok(density) => density,
             Err(e) => return Some(Err(e)),
         };
@@ -416,21 +467,18 @@ impl DensityTable {
         Some((rows, x - first))
     }
 
-    /// Density at `t_s` and `r_gcrf_m`, kg/m³, or `None` beyond the table's reach.
+    /// Density at `t_s` and `r_gcrf_m`, kg/m³, or `None` beyond the table's reach;
+    /// `(node, normal)` is the plane at `t_s` ([`DensityTable::plane`]).
     fn lookup(
         &self,
         t_s: f64,
         r_gcrf_m: &Vector3<f64>,
+        (node, normal): &(Vector3<f64>, Vector3<f64>),
         precession: &PrecessionNutationTable,
     ) -> Option<Result<f64, EnvError>> {
-        let (node, normal) = self.plane(t_s);
-        let (rows, x) = self.rows_around(t_s, r_gcrf_m, &normal)?;
+        let (rows, x) = self.rows_around(t_s, r_gcrf_m, normal)?;
         let dh = r_gcrf_m.norm() - self.radius_m;
-        let basis = fourier_basis(
-            r_gcrf_m
-                .dot(&normal.cross(&node))
-                .atan2(r_gcrf_m.dot(&node)),
-        );
+        let basis = fourier_basis(r_gcrf_m.dot(&normal.cross(node)).atan2(r_gcrf_m.dot(node)));
         let (mut ln_rho, mut gradient) = (0.0, 0.0);
         for (row, w) in rows.into_iter().zip(lagrange_weights(x)) {
             let [ln_rho_row, gradient_row] = match self.row(row, precession) {
@@ -622,8 +670,9 @@ mod tests {
             let r = (node * u.cos() + normal.cross(&node) * u.sin())
                 * (s.orbit.semi_major_axis_m + offset)
                 + normal * offset;
-            let m = tables.precession.gcrf_to_itrf_at(t);
-            let (density, b) = tables.density_and_field(t, &r, &m).unwrap().unwrap();
+            let time = tables.node_time(t);
+            let m = time.gcrf_to_itrf;
+            let (density, b) = tables.density_and_field(t, &r, &time).unwrap().unwrap();
             let epoch = tables.epoch.plus_seconds(t);
             let position = Geodetic::from_itrf(&(m * r));
             let sw = SpaceWeather::historical(&epoch).unwrap_or(sw);
