@@ -204,7 +204,7 @@ impl EnvironmentTables {
             for node in (first..first + 4).rev() {
                 self.ephemeris[node].build_unclaimed(|| self.ephemeris_node(node));
             }
-            // The slow nodes up to a minute ahead of the next one.
+            // The next slow node, and any others within a prepare step after it.
             let next_node = (t_s / self.slow_step_s).ceil() as usize;
             let ahead = next_node..=next_node + (PREPARE_STEP_S / self.slow_step_s) as usize;
             for index in ahead.rev().filter(|&i| i < self.node_times.len()) {
