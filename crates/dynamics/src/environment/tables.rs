@@ -13,6 +13,9 @@ use std::sync::OnceLock;
 /// Spacing of the times at which [`EnvironmentTables::prepare`] looks ahead, seconds.
 const PREPARE_STEP_S: f64 = 60.0;
 
+/// At most this many shared slow-node times (24 MB; 182 days at the default 120 s): a
+/// finer step or a longer span computes them in each run instead.
+const MAX_NODE_TIMES: usize = 1 << 17;
 /// Sun and Moon node spacing, seconds.
 const EPHEMERIS_STEP_S: f64 = 3_600.0;
 /// Precession-nutation node spacing, seconds.
@@ -163,7 +166,12 @@ impl EnvironmentTables {
         let count = (span_s / EPHEMERIS_STEP_S).ceil() as usize + 3;
         let key = FieldKey::of(scenario);
         let slow_step_s = scenario.environment.slow_update_s;
-        let node_times = (span_s / slow_step_s).ceil() as usize + 2;
+        let node_times = ((span_s / slow_step_s).ceil() as usize).saturating_add(2);
+        let node_times = if node_times <= MAX_NODE_TIMES {
+            node_times
+        } else {
+            0
+        };
         Self {
             epoch,
             span_s,
