@@ -472,6 +472,25 @@ mod tests {
     use super::*;
     use crate::orbit::state_from_elements;
 
+    /// One RK4 step of `h` seconds of point mass + J2 (the pole along GCRF z): the orbit
+    /// the tests fly the environment along.
+    fn rk4_point_mass_j2_step(r: &mut Vector3<f64>, v: &mut Vector3<f64>, h: f64) {
+        let acceleration =
+            |r: &Vector3<f64>| gravity::point_mass_j2_acceleration_gcrf(r, &Vector3::z());
+        let k1 = (*v, acceleration(r));
+        let k2 = (
+            *v + k1.1 * (h / 2.0),
+            acceleration(&(*r + k1.0 * (h / 2.0))),
+        );
+        let k3 = (
+            *v + k2.1 * (h / 2.0),
+            acceleration(&(*r + k2.0 * (h / 2.0))),
+        );
+        let k4 = (*v + k3.1 * h, acceleration(&(*r + k3.0 * h)));
+        *r += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
+        *v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+    }
+
     /// The `fast` conditions against the `exact` ones at the same times and places along a
     /// J2 orbit of `paper-model-b` (its seven days, across six UTC midnights), at every
     /// control step: what the tables and the interpolation between slow nodes change.
@@ -484,8 +503,6 @@ mod tests {
         s.environment.fidelity = Fidelity::Exact;
         let exact = EnvironmentModel::new(&s, epoch, None).unwrap();
         let (mut r, mut v) = state_from_elements(&s.orbit, gravity::GM_EARTH_M3_S2);
-        let acceleration =
-            |r: &Vector3<f64>| gravity::point_mass_j2_acceleration_gcrf(r, &Vector3::z());
         let h = s.control_period_s();
         let (mut density, mut field) = ((0.0, 0.0_f64), (0.0, 0.0_f64));
         let steps = (s.duration_days * 86_400.0 / h) as usize;
@@ -509,13 +526,7 @@ mod tests {
                 density.1 = density.1.max(errors.0);
                 field.1 = field.1.max(errors.1);
             }
-            // One RK4 step of point mass + J2.
-            let k1 = (v, acceleration(&r));
-            let k2 = (v + k1.1 * (h / 2.0), acceleration(&(r + k1.0 * (h / 2.0))));
-            let k3 = (v + k2.1 * (h / 2.0), acceleration(&(r + k2.0 * (h / 2.0))));
-            let k4 = (v + k3.1 * h, acceleration(&(r + k3.0 * h)));
-            r += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
-            v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+            rk4_point_mass_j2_step(&mut r, &mut v, h);
         }
         let (density_rms, field_rms) = (density.0.sqrt(), field.0.sqrt());
         // Now 1.1e-3 rms and 1.3e-2 worst (density), 5.4e-4 and 2.5e-3 (field); with the
@@ -545,8 +556,6 @@ mod tests {
         let epoch = Epoch::from_utc_str(&s.epoch_utc).unwrap();
         let mut env = EnvironmentModel::new(&s, epoch, None).unwrap();
         let (mut r, mut v) = state_from_elements(&s.orbit, gravity::GM_EARTH_M3_S2);
-        let acceleration =
-            |r: &Vector3<f64>| gravity::point_mass_j2_acceleration_gcrf(r, &Vector3::z());
         let h = s.control_period_s();
         let (mut left_out, mut kept, mut shaded) = (0, 0, 0);
         for k in 0..(86_400.0 / h) as usize {
@@ -570,13 +579,7 @@ mod tests {
                     assert_eq!(moon, 1.0, "t = {} s", t + dt);
                 }
             }
-            // One RK4 step of point mass + J2.
-            let k1 = (v, acceleration(&r));
-            let k2 = (v + k1.1 * (h / 2.0), acceleration(&(r + k1.0 * (h / 2.0))));
-            let k3 = (v + k2.1 * (h / 2.0), acceleration(&(r + k2.0 * (h / 2.0))));
-            let k4 = (v + k3.1 * h, acceleration(&(r + k3.0 * h)));
-            r += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
-            v += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+            rk4_point_mass_j2_step(&mut r, &mut v, h);
         }
         println!("left out {left_out}, kept {kept}, in the Moon's penumbra {shaded}");
         assert!(

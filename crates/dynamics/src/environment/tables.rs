@@ -260,7 +260,7 @@ impl EnvironmentTables {
     }
 
     /// Geocentric Sun and Moon at `t_s`, GCRF, m (cubic between hourly nodes).
-    pub(super) fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    fn sun_moon(&self, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
         let (first, w) = self.ephemeris_nodes_around(t_s);
         let p: [_; 4] = std::array::from_fn(|i| {
             *self.ephemeris[first + i].get_or_build(|| self.ephemeris_node(first + i))
