@@ -3,13 +3,18 @@
 //! saturation count, mean offload count and duration within 1 %, Spearman coefficients
 //! of every output against every factor within 0.02.
 //!
-//! Some outputs are not continuous in the inputs: a run's largest Y-wheel speed can jump
-//! by half when the dipole changes by 1e-4 of itself in the exact model (a mode switch
-//! one control step earlier or later). So each run is also computed a third time, exact
-//! with the dipole scaled by 1 + 1e-4 (*nudged*), and every comparison is shown beside
-//! the exact model's own change under that nudge. The bench exits non-zero if a
-//! difference exceeds both its tolerance and the nudge's. The exact runs take about 6 s
-//! each: some 20 minutes on two cores.
+//! Some outputs are not continuous in the inputs: in the exact model a run's largest
+//! Y-wheel speed moves from 1191 to 476 rad/s when the CoP offset changes by 1e-4 of
+//! itself (run 24: its third offload starts at 425,220 s instead of 424,650 s), and
+//! those of 11 runs tried by up to 5 % when it changes by 1e-5. So each run is also
+//! computed a third time, exact with the CoP offset (SRP and drag) scaled by 1 + 1e-4
+//! (*nudged*). The SRP torque it scales builds the wheels' momentum, and a change of 1e-4
+//! in it is smaller than the fast path's own errors in the torques: its field is 5e-4 rms
+//! off the model's (and its density 1.1e-3), and here the magnetic torque is of the SRP
+//! torque's size (a dipole up to 0.1 A m² in some 30 µT against about 2.5e-4 N on a lever
+//! of 5 to 20 mm). Every comparison is shown beside the exact model's own change under
+//! that nudge, and the bench exits non-zero if a difference exceeds both its tolerance
+//! and the nudge's. The exact runs take about 5 s each: some 18 minutes on two cores.
 //!
 //! `cargo bench --bench fidelity`
 
@@ -29,10 +34,10 @@ const OUTPUTS: [&str; 6] = [
     "wheel_speed_max_z_rad_s",
 ];
 
-/// The relative change of the dipole that shows the exact model's own sensitivity.
-const DIPOLE_NUDGE: f64 = 1e-4;
+/// The relative change of the CoP offset that shows the exact model's own sensitivity.
+const COP_NUDGE: f64 = 1e-4;
 
-/// The three computations of a run: fast, exact, exact with the dipole nudged.
+/// The three computations of a run: fast, exact, exact with the CoP offset nudged.
 type Arms = [RunMetrics; 3];
 
 fn metrics(s: &Scenario) -> RunMetrics {
@@ -88,8 +93,9 @@ fn main() {
                 let mut exact = s.clone();
                 exact.environment.fidelity = Fidelity::Exact;
                 let mut nudged = exact.clone();
-                for m in &mut nudged.spacecraft.residual_dipole_a_m2 {
-                    *m *= 1.0 + DIPOLE_NUDGE;
+                let sail = &mut nudged.sail;
+                for m in sail.cop_srp_m.iter_mut().chain(&mut sail.cop_drag_m) {
+                    *m *= 1.0 + COP_NUDGE;
                 }
                 let arms = [fast.finish(), metrics(&exact), metrics(&nudged)];
                 results.lock().unwrap()[i] = Some(arms);
