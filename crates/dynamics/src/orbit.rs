@@ -28,6 +28,13 @@ pub fn mean_motion_rad_s(semi_major_axis_m: f64, gm_m3_s2: f64) -> f64 {
     (gm_m3_s2 / semi_major_axis_m.powi(3)).sqrt()
 }
 
+/// The osculating semi-major axis of (r, v) by vis-viva, m, or `None` if the orbit is not
+/// an ellipse.
+pub fn semi_major_axis_m(r: &Vector3<f64>, v: &Vector3<f64>, gm_m3_s2: f64) -> Option<f64> {
+    let a = 1.0 / (2.0 / r.norm() - v.norm_squared() / gm_m3_s2);
+    (a > 0.0).then_some(a)
+}
+
 /// Two-body position `dt_s` after (r0, v0), by the f and g functions in the eccentric
 /// anomaly change (valid for ellipses of any eccentricity, circular included).
 pub fn kepler_position(
@@ -36,11 +43,10 @@ pub fn kepler_position(
     dt_s: f64,
     gm_m3_s2: f64,
 ) -> Vector3<f64> {
-    let r0_norm = r0.norm();
-    let a = 1.0 / (2.0 / r0_norm - v0.norm_squared() / gm_m3_s2);
-    if a.is_nan() || a <= 0.0 {
+    let Some(a) = semi_major_axis_m(r0, v0, gm_m3_s2) else {
         return r0 + v0 * dt_s;
-    }
+    };
+    let r0_norm = r0.norm();
     let n = (gm_m3_s2 / (a * a * a)).sqrt();
     let sigma = r0.dot(v0) / (gm_m3_s2 * a).sqrt(); // e sin E0
     let c = 1.0 - r0_norm / a; // e cos E0

@@ -427,10 +427,10 @@ impl EnvironmentModel {
     /// how far the Sun and Moon close in on each other inside the segment.
     fn moon_out_of_reach(&self, r_gcrf_m: &Vector3<f64>, v_gcrf_m_s: &Vector3<f64>) -> bool {
         let gm = gravity::GM_EARTH_M3_S2;
-        let semi_major_axis_m = 1.0 / (2.0 / r_gcrf_m.norm() - v_gcrf_m_s.norm_squared() / gm);
-        if semi_major_axis_m.is_nan() || semi_major_axis_m <= 0.0 {
+        let Some(semi_major_axis_m) = crate::orbit::semi_major_axis_m(r_gcrf_m, v_gcrf_m_s, gm)
+        else {
             return false;
-        }
+        };
         let margin_rad = MOON_SHADE_MARGIN_RAD + SUN_MOON_CLOSING_RATE_RAD_S * self.slow_update_s;
         [self.slow.start(), self.slow.end()].iter().all(|n| {
             shadow::moon_cannot_shade(
